@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.16)
+project(burstar VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(BURSTAR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(BURSTAR_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+
+include(GNUInstallDirs)
+
+# OMPL 1.5.2 exports variables only (no imported target before 1.7), and its pkg-config file is broken on
+# Debian 12; wrap the variables in an interface target of our own.
+find_package(ompl REQUIRED)
+find_package(fcl REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Boost REQUIRED COMPONENTS program_options filesystem system serialization)
+find_package(Threads REQUIRED)
+find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
+find_library(TINYXML_LIBRARY tinyxml REQUIRED)
+
+file(GLOB_RECURSE BURSTAR_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/ompl_plugins/*.cpp)
+list(FILTER BURSTAR_SOURCES EXCLUDE REGEX "/src/cli/")
+
+add_library(burstar ${BURSTAR_SOURCES})
+add_library(burstar::burstar ALIAS burstar)
+target_include_directories(burstar PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  ${OMPL_INCLUDE_DIRS})
+target_include_directories(burstar PRIVATE ${TINYXML_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(burstar
+  PUBLIC ${OMPL_LIBRARIES} fcl Eigen3::Eigen Boost::filesystem Boost::system Threads::Threads
+  PRIVATE ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp Boost::program_options ${CMAKE_DL_LIBS})
+target_compile_options(burstar PRIVATE -Wall -Wextra)
+target_compile_definitions(burstar PRIVATE TIXML_USE_STL)
+
+file(GLOB BURSTAR_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(burstar_cli ${BURSTAR_CLI_SOURCES})
+set_target_properties(burstar_cli PROPERTIES OUTPUT_NAME burstar RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(burstar_cli PRIVATE burstar Boost::program_options)
+target_compile_options(burstar_cli PRIVATE -Wall -Wextra)
+target_compile_definitions(burstar_cli PRIVATE
+  BURSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BURSTAR_VERSION="${PROJECT_VERSION}")
+
+if(BURSTAR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BURSTAR_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+file(GLOB BURSTAR_MICRO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro/*.cpp)
+if(BURSTAR_MICRO_SOURCES)
+  add_executable(burstar_micro ${BURSTAR_MICRO_SOURCES})
+  target_link_libraries(burstar_micro PRIVATE burstar benchmark::benchmark)
+  target_compile_definitions(burstar_micro PRIVATE BURSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

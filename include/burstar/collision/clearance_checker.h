@@ -1,0 +1,78 @@
+#pragma once
+
+#include <atomic>
+#include <memory>
+
+#include <ompl/base/StateValidityChecker.h>
+
+#include "burstar/collision/clearance_provider.h"
+#include "burstar/problem/joint_vector.h"
+#include "burstar/robot/robot_model.h"
+#include "burstar/scene/scene.h"
+
+namespace burstar
+{
+    class CollisionWorld;  // the world's geometry, prepared for distance queries (collision/collision_world.h)
+
+    /// An OMPL StateValidityChecker for a RobotModel in a Scene, answering collision and exact clearance queries.
+    /// Sphere-against-primitive pairs use closed-form exact distances; every other pair goes through FCL with a
+    /// tight GJK tolerance, and the clearance is then reduced by gjkMargin. Thread-safe: all state is const.
+    class ClearanceValidityChecker : public ompl::base::StateValidityChecker, public ClearanceProvider
+    {
+    public:
+        struct Options
+        {
+            bool checkSelfCollision{true};
+            /// Subtracted from the clearance when any robot-world pair needs GJK, whose distances may be
+            /// slightly over-estimated (FCL 0.7). Closed-form pairs are exact and get no margin.
+            double gjkMargin{5e-4};
+            /// Compute every pair through FCL without pruning: the slow reference the fast path is tested
+            /// against.
+            bool fclOnly{false};
+        };
+
+        /// The state space of si must map to the robot's joints in chain order (see makeJointStateSpace).
+        ClearanceValidityChecker(const ompl::base::SpaceInformationPtr &si,
+                                 std::shared_ptr<const RobotModel> robot, const Scene &scene);
+        ClearanceValidityChecker(const ompl::base::SpaceInformationPtr &si,
+                                 std::shared_ptr<const RobotModel> robot, const Scene &scene, Options options);
+        ~ClearanceValidityChecker() override;
+
+        // OMPL interface.
+        bool isValid(const ompl::base::State *state) const override;
+        bool isValid(const ompl::base::State *state, double &dist) const override;
+        double clearance(const ompl::base::State *state) const override;
+
+        // The clearance extension.
+        bool computeClearance(const ompl::base::State *state, ClearanceReport &report,
+                              double stopBelow = -std::numeric_limits<double>::infinity()) const override;
+
+        // The same on joint vectors in chain order (no bounds check).
+        bool isCollisionFree(const double *q) const;
+        bool computeClearance(const double *q, ClearanceReport &report,
+                              double stopBelow = -std::numeric_limits<double>::infinity()) const;
+
+        const RobotModel &robot() const { return *robot_; }
+        const JointVectorMap &jointMap() const { return map_; }
+        const CollisionWorld &world() const { return *world_; }
+        /// What clearances are reduced by: gjkMargin when some robot-world pair needs GJK, else 0.
+        double margin() const { return margin_; }
+
+        /// Counters since construction or the last resetCounters(); safe to read while others query.
+        std::size_t distanceQueries() const { return distanceQueries_.load(std::memory_order_relaxed); }
+        std::size_t collisionChecks() const { return collisionChecks_.load(std::memory_order_relaxed); }
+        void resetCounters() const;
+
+    private:
+        std::shared_ptr<const RobotModel> robot_;
+        JointVectorMap map_;
+        Options options_;
+        std::unique_ptr<const CollisionWorld> world_;
+        double margin_{0.0};
+
+        bool collisionFree(const double *q) const;
+        bool fillReport(const double *q, ClearanceReport &report, double stopBelow) const;
+        mutable std::atomic<std::size_t> distanceQueries_{0};
+        mutable std::atomic<std::size_t> collisionChecks_{0};
+    };
+}  // namespace burstar

@@ -1,0 +1,127 @@
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+
+#include "burstar/problem/joint_vector.h"
+#include "burstar/search/arastar.h"
+#include "burstar/search/joint_lattice_graph.h"
+
+namespace burstar
+{
+    /// What BurARAstar and LatticeARAstar share: ARA* over a joint-space lattice with a goal connection at
+    /// every expansion, its parameters, progress properties and OMPL plumbing. Subclasses decide only how
+    /// successors are made (makeSuccessorGenerator).
+    ///
+    /// Parameters (declareParam): epsilon, delta_epsilon, primitive_length [rad], planning_time and
+    /// repair_time [s, measured from the start of solve; repair_time 0 stops at the first solution; both
+    /// unbounded by default], goal_connection, goal_samples (targets drawn from a sampleable goal region),
+    /// max_states (a memory budget), preset ("default" or "paper").
+    class ARAStarPlanner : public ompl::base::Planner
+    {
+    public:
+        ~ARAStarPlanner() override;
+
+        void setup() override;
+        void clear() override;
+        using ompl::base::Planner::solve;
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        void setEpsilon(double epsilon);
+        double getEpsilon() const { return searchOptions_.initialEpsilon; }
+        void setDeltaEpsilon(double step);
+        double getDeltaEpsilon() const { return searchOptions_.epsilonStep; }
+        void setPrimitiveLength(double radians);
+        double getPrimitiveLength() const { return graphOptions_.resolution; }
+        void setPlanningTime(double seconds);
+        double getPlanningTime() const { return planningTime_; }
+        void setRepairTime(double seconds);
+        double getRepairTime() const { return repairTime_; }
+        void setGoalConnection(bool enabled) { graphOptions_.goalConnection = enabled; }
+        bool getGoalConnection() const { return graphOptions_.goalConnection; }
+        void setGoalSamples(unsigned int count);
+        unsigned int getGoalSamples() const { return goalSamples_; }
+        void setMaxStates(unsigned long count) { maxStates_ = count; }
+        unsigned long getMaxStates() const { return maxStates_; }
+        /// "paper" follows the authors' implementation where it changes counts (docs/algorithm.md lists every
+        /// difference); "default" is burstar's exact-geometry behaviour. Setting a preset resets the parameters
+        /// it covers, so set it first.
+        void setPreset(const std::string &preset);
+        std::string getPreset() const { return preset_; }
+
+        /// Results of the last solve, also reported as planner-data properties.
+        double firstSolutionTime() const { return firstSolutionTime_; }
+        std::uint64_t firstSolutionExpansions() const { return firstSolutionExpansions_; }
+        std::uint64_t expansions() const { return expansions_.load(); }
+        double currentEpsilon() const { return epsilon_.load(); }
+        double bestCost() const { return bestCost_.load(); }
+        bool searchExhausted() const { return exhausted_; }
+        bool memoryLimitReached() const { return memoryLimitHit_; }
+
+        /// Expanded states in order of first expansion (joint values), recorded when record is set before
+        /// solve; for pictures of the search.
+        void recordExpansions(bool record) { recordExpansions_ = record; }
+        std::vector<std::vector<double>> expandedStates() const;
+
+    protected:
+        ARAStarPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name);
+
+        /// Called at the start of every new search, once the space is known to be a joint space.
+        virtual std::unique_ptr<SuccessorGenerator> makeSuccessorGenerator() = 0;
+        /// Distance queries made by the generator so far (0 for generators that make none).
+        virtual std::uint64_t generatorDistanceQueries() const { return 0; }
+        /// Applies the preset to the subclass's own parameters.
+        virtual void applyPreset(bool paper) { (void)paper; }
+
+        const JointVectorMap &jointMap() const { return *map_; }
+        /// The authors' baseline tries the goal connection before its primitives (see JointLatticeGraph).
+        void setGoalConnectionFirst(bool first) { graphOptions_.goalConnectionFirst = first; }
+
+    private:
+        ompl::base::PlannerStatus startSearch(const ompl::base::PlannerTerminationCondition &ptc);
+        void publishSolution();
+        void updateProgress();
+        void releaseSearch();
+
+        ARAStar::Options searchOptions_;
+        JointLatticeGraph::Options graphOptions_;
+        double heuristicScale_{1.0};
+        bool truncateHeuristic_{false};
+        double planningTime_;
+        double repairTime_;
+        unsigned int goalSamples_{1};
+        unsigned long maxStates_{50'000'000};
+        std::string preset_{"default"};
+        bool recordExpansions_{false};
+
+        std::unique_ptr<JointVectorMap> map_;
+        std::unique_ptr<SuccessorGenerator> generator_;
+        std::unique_ptr<JointLatticeGraph> graph_;
+        std::unique_ptr<JointDistanceHeuristic> heuristic_;
+        std::unique_ptr<ARAStar> search_;
+        ompl::base::OptimizationObjectivePtr opt_;
+        bool searchStarted_{false};
+        ompl::base::State *goalScratch_{nullptr};  ///< for goal-region tests of lattice states
+        std::size_t latticeStates_{0};
+
+        double firstSolutionTime_{0.0};
+        std::uint64_t firstSolutionExpansions_{0};
+        double publishedCost_;
+        bool exhausted_{false};
+        bool memoryLimitHit_{false};
+
+        // Read by the benchmark's progress thread while solve runs.
+        std::atomic<double> bestCost_;
+        std::atomic<double> epsilon_{0.0};
+        std::atomic<std::uint64_t> expansions_{0};
+        std::atomic<std::uint64_t> iterations_{0};
+        std::atomic<std::uint64_t> distanceQueries_{0};
+        std::atomic<std::uint64_t> collisionChecks_{0};
+    };
+}  // namespace burstar

@@ -1,0 +1,120 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "burstar/search/search_graph.h"
+
+namespace burstar
+{
+    /// Anytime Repairing A* (Likhachev, Gordon, Thrun 2003) as the paper's Algorithms 1-2 and the authors' code
+    /// run it: a sequence of weighted-A* searches with keys f = g + eps * h, each ending when min f >= g(goal);
+    /// after each improvement eps drops by a step down to the final value, states improved after their
+    /// expansion (INCONS) re-enter OPEN and OPEN is re-keyed. The search can be interrupted at any expansion and
+    /// resumed later.
+    class ARAStar
+    {
+    public:
+        enum class TieBreak
+        {
+            /// Among equal f, the smaller h first: deeper states, fewer expansions. Deterministic.
+            SmallerHeuristic,
+            /// f alone, with the sift rules of SMPL's binary heap (the authors' code): reproduces their order.
+            None
+        };
+
+        struct Options
+        {
+            double initialEpsilon{10.0};
+            double epsilonStep{1.0};
+            double finalEpsilon{1.0};
+            TieBreak tieBreak{TieBreak::SmallerHeuristic};
+            /// Truncate eps * h to an integer, as SMPL's unsigned keys do (the paper preset's integer costs).
+            bool truncateInflatedHeuristic{false};
+        };
+
+        enum class Outcome
+        {
+            Solved,       ///< this iteration ended with a path within eps of the best in the graph
+            Exhausted,    ///< OPEN ran empty: the goal is unreachable in this graph
+            Interrupted,  ///< the stop function said stop
+        };
+
+        ARAStar(SearchGraph &graph, Heuristic &heuristic);
+
+        /// Forgets all search data and starts from the graph's start state with these options.
+        void reset(const Options &options);
+
+        /// Runs the current iteration until it improves the solution, exhausts OPEN, or stop() returns true.
+        /// stop is polled once before every expansion.
+        Outcome search(const std::function<bool()> &stop);
+
+        /// Lowers eps by one step (not below the final value) and prepares the next iteration.
+        void nextIteration();
+
+        double epsilon() const { return epsilon_; }
+        /// True once an iteration at the final eps has succeeded: the solution is optimal in the graph
+        /// (for an admissible heuristic).
+        bool finished() const { return finished_; }
+        double goalCost() const;
+        std::uint64_t expansions() const { return expansions_; }
+        std::uint64_t iterations() const { return iterations_; }
+
+        /// States from start to goal along the best path found; empty when none.
+        std::vector<StateId> path() const;
+
+        /// Every expanded state, in the order of its first expansion (for pictures of the search).
+        const std::vector<StateId> &expansionOrder() const { return expansionOrder_; }
+        void recordExpansions(bool record) { recordExpansions_ = record; }
+
+        /// Bytes of search data per state, for memory reporting.
+        static constexpr std::size_t bytesPerState() { return sizeof(Node); }
+
+    private:
+        struct Key
+        {
+            double f;
+            double tie;
+        };
+        struct Node
+        {
+            double g{kInfiniteCost};
+            double h{-1.0};  ///< < 0 until first computed
+            StateId parent{kNoState};
+            std::uint32_t heapIndex{kNotInHeap};
+            std::uint32_t closedIn{0};  ///< iteration number in which it was expanded, 0 if not
+            bool inIncons{false};
+        };
+        static constexpr std::uint32_t kNotInHeap = std::numeric_limits<std::uint32_t>::max();
+
+        Node &node(StateId id);
+        double heuristic(StateId id);
+        Key key(StateId id);
+        static bool less(const Key &a, const Key &b) { return a.f < b.f || (a.f == b.f && a.tie < b.tie); }
+
+        void heapPush(StateId id);
+        void heapSiftUp(std::uint32_t index);
+        void heapSiftDown(std::uint32_t index);
+        StateId heapPop();
+        void heapRebuild();
+
+        SearchGraph &graph_;
+        Heuristic &heuristic_;
+        Options options_;
+        double epsilon_{1.0};
+        bool finished_{false};
+        bool improvedThisIteration_{false};
+        std::uint32_t iteration_{1};
+        std::uint64_t expansions_{0};
+        std::uint64_t iterations_{0};
+        std::vector<Node> nodes_;
+        std::vector<StateId> heap_;
+        std::vector<Key> heapKeys_;  ///< parallel to heap_, so that sifting reads contiguous keys
+        std::vector<StateId> incons_;
+        std::vector<Successor> successors_;
+        std::vector<StateId> expansionOrder_;
+        bool recordExpansions_{false};
+    };
+}  // namespace burstar

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <ompl/base/SpaceInformation.h>
+
+#include "burstar/collision/clearance_provider.h"
+#include "burstar/problem/joint_vector.h"
+#include "burstar/search/successor_generator.h"
+
+namespace burstar
+{
+    class ClearanceValidityChecker;
+
+    /// Moves from burs of free C-space (Lacevic et al.): one clearance query per state gives d_c and the
+    /// enclosing radii R_j; the single-joint spine along joint j is certified collision-free for any motion
+    /// shorter than d_c / R_j. Each spine is cut to the joint limits and floored to whole cells; where the
+    /// clearance is below d_crit, or a spine is shorter than one cell, the fixed primitive is used instead.
+    class BurPrimitives : public SuccessorGenerator
+    {
+    public:
+        struct Options
+        {
+            double criticalDistance{0.03};  ///< d_crit, metres
+            /// Subtracted from every reported distance before spines are computed. The paper preset uses
+            /// 0.02 m, the one-voxel correction of the authors' distance field.
+            double clearanceOffset{0.0};
+            /// 1: the paper's spine d_c / R. k > 1: Lacevic's iterated spine (each step spends the clearance
+            /// not yet used up by the chord travelled so far). 0: the limit of that iteration, in closed form.
+            int spineIterations{1};
+            /// Bound each joint's spine by every link it moves, min_k d_k / R_jk, instead of d_c / R_j: a
+            /// distal link near an obstacle then no longer limits the proximal joints so much. Needs a
+            /// provider that reports the per-link profile; otherwise d_c / R_j is used.
+            bool linkProfile{false};
+            /// Also emit every intermediate cell along a spine, not only its floored end.
+            bool intermediateNodes{false};
+        };
+
+        /// The provider is queried on states of si's space, in the dimensions order of map.
+        BurPrimitives(const ompl::base::SpaceInformationPtr &si, const ClearanceProvider &provider,
+                      const JointVectorMap &map, const Options &options);
+        ~BurPrimitives() override;
+
+        void moves(const double *q, const JointLattice &lattice, std::vector<Move> &out) override;
+
+        std::uint64_t distanceQueries() const { return distanceQueries_; }
+        /// Certified spine moves (longer than one cell, not edge-checked) and fallback moves emitted.
+        std::uint64_t spineMoves() const { return spineMoves_; }
+        std::uint64_t fallbackMoves() const { return fallbackMoves_; }
+        /// The last query's report, for tests and pictures.
+        const ClearanceReport &lastReport() const { return report_; }
+
+    private:
+        double spineAngle(double clearance, double radius, bool revolute) const;
+        double spineLength(std::size_t joint) const;
+
+        ompl::base::SpaceInformationPtr si_;
+        const ClearanceProvider &provider_;
+        const ClearanceValidityChecker *checker_;  ///< the same provider, when it is burstar's own (no state copy)
+        const JointVectorMap &map_;
+        Options options_;
+        std::vector<char> revolute_;
+        ompl::base::State *scratch_;
+        ClearanceReport report_;
+        std::uint64_t distanceQueries_{0};
+        std::uint64_t spineMoves_{0};
+        std::uint64_t fallbackMoves_{0};
+    };
+}  // namespace burstar

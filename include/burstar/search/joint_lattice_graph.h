@@ -1,0 +1,111 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <ompl/base/SpaceInformation.h>
+
+#include "burstar/problem/joint_vector.h"
+#include "burstar/search/lattice.h"
+#include "burstar/search/search_graph.h"
+#include "burstar/search/successor_generator.h"
+
+namespace burstar
+{
+    /// How edges are priced.
+    enum class EdgeCost
+    {
+        /// Joint-space Euclidean distance in radians (the paper's text); the default.
+        Euclidean,
+        /// The authors' code: 10 per degree of L1 motion on a 1-degree lattice of the joint range.
+        AuthorsL1
+    };
+
+    /// The search graph of both ARA* planners: a JointLattice whose moves come from a SuccessorGenerator, edges
+    /// checked through the space information's motion validator unless certified, and a goal connection from
+    /// every expanded state: a checked straight motion to each goal target.
+    ///
+    /// Goal states are off-grid states of their own. With one exact goal the goal state is the search's goal;
+    /// with several targets, or a goal region whose lattice states count as goals, a terminal state joined to
+    /// them by zero-cost edges is.
+    class JointLatticeGraph : public SearchGraph
+    {
+    public:
+        struct Options
+        {
+            double resolution{0.1};  ///< lattice spacing, radians
+            bool goalConnection{true};
+            /// The authors' fixed-primitive planner tries the goal connection before the primitives, their bur
+            /// planner after them; the order only decides ties.
+            bool goalConnectionFirst{false};
+            EdgeCost edgeCost{EdgeCost::Euclidean};
+        };
+
+        JointLatticeGraph(ompl::base::SpaceInformationPtr si, const JointVectorMap &map,
+                          SuccessorGenerator &generator);
+        ~JointLatticeGraph() override;
+        JointLatticeGraph(const JointLatticeGraph &) = delete;
+        JointLatticeGraph &operator=(const JointLatticeGraph &) = delete;
+
+        /// Lays a new lattice at start; goals are the goal-connection targets. inGoalRegion, when set, makes
+        /// every lattice state it accepts a goal too.
+        void reset(const double *start, const std::vector<std::vector<double>> &goals, const Options &options,
+                   std::function<bool(const double *)> inGoalRegion = {});
+
+        StateId startState() const override { return 0; }
+        StateId goalState() const override { return goal_; }
+        std::size_t stateCount() const override { return lattice_.size(); }
+        void successors(StateId state, std::vector<Successor> &out) override;
+
+        const JointLattice &lattice() const { return lattice_; }
+        const std::vector<StateId> &goalTargets() const { return targets_; }
+        bool isTerminal(StateId state) const { return state == terminal_; }
+
+        /// Joint-space Euclidean distance, the shorter way round for wrapping joints.
+        double distance(const double *a, const double *b) const;
+        double edgeCost(StateId from, StateId to) const;
+
+        std::uint64_t edgeChecks() const { return edgeChecks_; }
+
+    private:
+        bool motionValid(const double *from, const double *to);
+        void connectToGoals(StateId state, std::vector<Successor> &out);
+
+        ompl::base::SpaceInformationPtr si_;
+        const JointVectorMap &map_;
+        SuccessorGenerator &generator_;
+        Options options_;
+        JointLattice lattice_;
+        std::vector<StateId> targets_;
+        StateId terminal_{kNoState};
+        StateId goal_{kNoState};
+        std::function<bool(const double *)> inGoalRegion_;
+        /// Per state and goal target, 0 = not tried, 1 = valid, 2 = blocked: a state is expanded again in
+        /// later ARA* iterations, and its goal connection need not be checked again.
+        std::vector<std::uint8_t> connection_;
+        std::vector<double> degreeSpacing_;  ///< EdgeCost::AuthorsL1 cell size per joint
+        std::vector<Move> moves_;
+        ompl::base::State *from_;
+        ompl::base::State *to_;
+        std::uint64_t edgeChecks_{0};
+    };
+
+    /// h = scale * (Euclidean joint distance to the nearest goal target); 0 at the terminal state. scale 1 is
+    /// admissible for EdgeCost::Euclidean. The paper preset uses the authors' floor(1000 * distance), which
+    /// over-estimates their 573-per-radian costs 1.75 times.
+    class JointDistanceHeuristic : public Heuristic
+    {
+    public:
+        JointDistanceHeuristic(const JointLatticeGraph &graph, double scale = 1.0, bool truncate = false)
+          : graph_(graph), scale_(scale), truncate_(truncate)
+        {
+        }
+        double costToGo(StateId state) override;
+
+    private:
+        const JointLatticeGraph &graph_;
+        double scale_;
+        bool truncate_;
+    };
+}  // namespace burstar

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "burstar/search/types.h"
+
+namespace burstar
+{
+    /// A joint-space lattice: the grid of spacing `resolution` on every joint, anchored at the start, plus any
+    /// number of off-grid states (goals). A grid state's identity is its integer cell; its joint values are
+    /// anchor + cell * spacing, exactly, so that long sequences of moves do not drift. A joint that wraps
+    /// around takes the largest spacing <= resolution that divides the turn evenly, so that its grid closes.
+    ///
+    /// Storage is flat (cells and joint values in contiguous arrays) with an open-addressing hash from cells
+    /// to ids: inserting a state costs no allocation beyond amortised growth of those arrays.
+    class JointLattice
+    {
+    public:
+        struct Joints
+        {
+            std::vector<double> lower;
+            std::vector<double> upper;
+            std::vector<char> wraps;
+        };
+
+        JointLattice() = default;
+
+        /// Clears all states and lays the grid at `anchor` with the given spacing; the anchor becomes state 0.
+        void reset(const Joints &joints, const double *anchor, double resolution);
+
+        std::size_t dimension() const { return dimension_; }
+        std::size_t size() const { return size_; }
+        double spacing(std::size_t joint) const { return spacing_[joint]; }
+        const Joints &joints() const { return joints_; }
+
+        /// Joint values and cell of a state; the cell of an off-grid state is meaningless.
+        const double *values(StateId id) const { return &values_[std::size_t(id) * dimension_]; }
+        const std::int32_t *cell(StateId id) const { return &cells_[std::size_t(id) * dimension_]; }
+        bool onGrid(StateId id) const { return onGrid_[id] != 0; }
+
+        /// The grid state `steps` cells from `from` along `joint` (from must be on the grid). Returns kNoState
+        /// when the move leaves the joint limits; *created tells whether the state is new.
+        StateId neighbour(StateId from, std::size_t joint, std::int32_t steps, bool *created = nullptr);
+
+        /// Adds an off-grid state with these exact joint values (a goal, for instance).
+        StateId addOffGrid(const double *values);
+
+        /// Bytes of lattice storage per state (cells, values, hash slots), for memory reporting.
+        double bytesPerState() const;
+
+    private:
+        StateId findOrInsert(const std::int32_t *cell, bool *created);
+        std::uint64_t hash(const std::int32_t *cell) const;
+        void growTable();
+
+        Joints joints_;
+        std::size_t dimension_{0};
+        std::size_t size_{0};
+        std::vector<double> anchor_;
+        std::vector<double> spacing_;
+        std::vector<std::int32_t> cellsPerTurn_;  ///< wrapping joints only, else 0
+        std::vector<std::int32_t> minCell_;       ///< cell range inside the limits, non-wrapping joints
+        std::vector<std::int32_t> maxCell_;
+        std::vector<std::int32_t> cells_;
+        std::vector<double> values_;
+        std::vector<char> onGrid_;
+        std::vector<StateId> table_;  ///< hash slots, kNoState when empty; size is a power of two
+        std::vector<std::int32_t> scratchCell_;
+    };
+}  // namespace burstar

@@ -1,0 +1,384 @@
+#include "burstar/planners/arastar_planner.h"
+
+#include <cmath>
+#include <limits>
+
+#include <boost/math/constants/constants.hpp>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace burstar
+{
+    namespace
+    {
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+        constexpr double kDegree = boost::math::constants::pi<double>() / 180.0;
+
+        std::string toString(double value)
+        {
+            if (std::isinf(value))
+                return "inf";
+            return ompl::toString(value);
+        }
+
+        double secondsSince(std::chrono::steady_clock::time_point start)
+        {
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        }
+    }  // namespace
+
+    ARAStarPlanner::ARAStarPlanner(const ob::SpaceInformationPtr &si, const std::string &name)
+      : ob::Planner(si, name), planningTime_(kInf), repairTime_(kInf), publishedCost_(kInf), bestCost_(kInf)
+    {
+        specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
+        specs_.approximateSolutions = false;
+        specs_.optimizingPaths = true;
+        specs_.canReportIntermediateSolutions = true;
+        specs_.directed = true;
+
+        graphOptions_.resolution = 8.0 * kDegree;
+
+        declareParam<std::string>("preset", this, &ARAStarPlanner::setPreset, &ARAStarPlanner::getPreset,
+                                  "default,paper");
+        declareParam<double>("epsilon", this, &ARAStarPlanner::setEpsilon, &ARAStarPlanner::getEpsilon,
+                             "1.:1.:100.");
+        declareParam<double>("delta_epsilon", this, &ARAStarPlanner::setDeltaEpsilon,
+                             &ARAStarPlanner::getDeltaEpsilon, "0.1:0.1:10.");
+        declareParam<double>("primitive_length", this, &ARAStarPlanner::setPrimitiveLength,
+                             &ARAStarPlanner::getPrimitiveLength, "0.01:0.01:0.5");
+        declareParam<double>("planning_time", this, &ARAStarPlanner::setPlanningTime,
+                             &ARAStarPlanner::getPlanningTime, "0.1:0.1:600.");
+        declareParam<double>("repair_time", this, &ARAStarPlanner::setRepairTime, &ARAStarPlanner::getRepairTime,
+                             "0.:0.1:600.");
+        declareParam<bool>("goal_connection", this, &ARAStarPlanner::setGoalConnection,
+                           &ARAStarPlanner::getGoalConnection, "0,1");
+        declareParam<unsigned int>("goal_samples", this, &ARAStarPlanner::setGoalSamples,
+                                   &ARAStarPlanner::getGoalSamples, "1:1:100");
+        declareParam<unsigned long>("max_states", this, &ARAStarPlanner::setMaxStates,
+                                    &ARAStarPlanner::getMaxStates);
+
+        addPlannerProgressProperty("best cost REAL", [this] { return toString(bestCost_.load()); });
+        addPlannerProgressProperty("epsilon REAL", [this] { return toString(epsilon_.load()); });
+        addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(expansions_.load()); });
+        addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
+        addPlannerProgressProperty("distance queries INTEGER",
+                                   [this] { return std::to_string(distanceQueries_.load()); });
+        addPlannerProgressProperty("collision checks INTEGER",
+                                   [this] { return std::to_string(collisionChecks_.load()); });
+    }
+
+    ARAStarPlanner::~ARAStarPlanner()
+    {
+        releaseSearch();
+        if (goalScratch_)
+            si_->freeState(goalScratch_);
+    }
+
+    void ARAStarPlanner::releaseSearch()
+    {
+        search_.reset();
+        heuristic_.reset();
+        graph_.reset();
+        generator_.reset();
+    }
+
+    void ARAStarPlanner::setEpsilon(double epsilon)
+    {
+        if (!(epsilon >= 1.0) || !std::isfinite(epsilon))
+            throw ompl::Exception(getName() + ": epsilon: expected a finite number >= 1, got " + toString(epsilon));
+        searchOptions_.initialEpsilon = epsilon;
+    }
+
+    void ARAStarPlanner::setDeltaEpsilon(double step)
+    {
+        if (!(step > 0.0) || !std::isfinite(step))
+            throw ompl::Exception(getName() + ": delta_epsilon: expected a finite number > 0, got " + toString(step));
+        searchOptions_.epsilonStep = step;
+    }
+
+    void ARAStarPlanner::setPrimitiveLength(double radians)
+    {
+        if (!(radians > 0.0) || !std::isfinite(radians))
+            throw ompl::Exception(getName() + ": primitive_length: expected a finite length > 0 (radians), got " +
+                                  toString(radians));
+        graphOptions_.resolution = radians;
+    }
+
+    void ARAStarPlanner::setPlanningTime(double seconds)
+    {
+        if (!(seconds > 0.0))
+            throw ompl::Exception(getName() + ": planning_time: expected seconds > 0 (inf = unbounded), got " +
+                                  toString(seconds));
+        planningTime_ = seconds;
+    }
+
+    void ARAStarPlanner::setRepairTime(double seconds)
+    {
+        if (!(seconds >= 0.0))
+            throw ompl::Exception(getName() + ": repair_time: expected seconds >= 0 (0 = stop at the first "
+                                              "solution, inf = unbounded), got " + toString(seconds));
+        repairTime_ = seconds;
+    }
+
+    void ARAStarPlanner::setGoalSamples(unsigned int count)
+    {
+        if (count == 0)
+            throw ompl::Exception(getName() + ": goal_samples: expected at least 1");
+        goalSamples_ = count;
+    }
+
+    void ARAStarPlanner::setPreset(const std::string &preset)
+    {
+        if (preset != "default" && preset != "paper")
+            throw ompl::Exception(getName() + ": preset: expected 'default' or 'paper', got '" + preset + "'");
+        const bool paper = preset == "paper";
+        preset_ = preset;
+        searchOptions_.tieBreak = paper ? ARAStar::TieBreak::None : ARAStar::TieBreak::SmallerHeuristic;
+        searchOptions_.truncateInflatedHeuristic = paper;
+        graphOptions_.edgeCost = paper ? EdgeCost::AuthorsL1 : EdgeCost::Euclidean;
+        heuristicScale_ = paper ? 1000.0 : 1.0;
+        truncateHeuristic_ = paper;
+        applyPreset(paper);
+    }
+
+    void ARAStarPlanner::setup()
+    {
+        Planner::setup();
+        map_ = std::make_unique<JointVectorMap>(si_->getStateSpace());
+        releaseSearch();
+        if (pdef_)
+        {
+            if (pdef_->hasOptimizationObjective())
+                opt_ = pdef_->getOptimizationObjective();
+            else
+            {
+                opt_ = std::make_shared<ob::PathLengthOptimizationObjective>(si_);
+                pdef_->setOptimizationObjective(opt_);
+            }
+        }
+        else
+            setup_ = false;
+        searchStarted_ = false;
+    }
+
+    void ARAStarPlanner::clear()
+    {
+        Planner::clear();
+        searchStarted_ = false;
+        firstSolutionTime_ = 0.0;
+        firstSolutionExpansions_ = 0;
+        publishedCost_ = kInf;
+        exhausted_ = false;
+        memoryLimitHit_ = false;
+        bestCost_ = kInf;
+        epsilon_ = 0.0;
+        expansions_ = 0;
+        iterations_ = 0;
+        distanceQueries_ = 0;
+        collisionChecks_ = 0;
+        latticeStates_ = 0;
+        releaseSearch();
+    }
+
+    ob::PlannerStatus ARAStarPlanner::startSearch(const ob::PlannerTerminationCondition &ptc)
+    {
+        const ob::State *start = pis_.nextStart();
+        if (!start)
+        {
+            OMPL_ERROR("%s: the start state is invalid or out of bounds", getName().c_str());
+            return ob::PlannerStatus::INVALID_START;
+        }
+        if (pis_.nextStart())
+            OMPL_WARN("%s: several start states given; planning from the first", getName().c_str());
+
+        const ob::GoalPtr &goal = pdef_->getGoal();
+        if (!goal || !goal->hasType(ob::GOAL_SAMPLEABLE_REGION))
+        {
+            OMPL_ERROR("%s: unrecognized goal type: a GoalState or a GoalSampleableRegion is needed",
+                       getName().c_str());
+            return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+        }
+        std::vector<std::vector<double>> targets;
+        const unsigned int wanted = goal->hasType(ob::GOAL_STATE) ? 1u : goalSamples_;
+        while (targets.size() < wanted)
+        {
+            // An exact goal state is either valid or not: waiting for more samples would only burn time.
+            const ob::State *g = goal->hasType(ob::GOAL_STATE) ? pis_.nextGoal() : pis_.nextGoal(ptc);
+            if (!g)
+                break;
+            targets.push_back(map_->toVector(g));
+        }
+        if (targets.empty())
+        {
+            OMPL_ERROR("%s: no valid goal state", getName().c_str());
+            return ob::PlannerStatus::INVALID_GOAL;
+        }
+
+        std::function<bool(const double *)> inRegion;
+        if (!goal->hasType(ob::GOAL_STATE))
+        {
+            // Lattice states inside a goal region are goals themselves.
+            if (!goalScratch_)
+                goalScratch_ = si_->allocState();
+            inRegion = [this, region = goal.get()](const double *q) {
+                map_->fromVector(q, goalScratch_);
+                return region->isSatisfied(goalScratch_);
+            };
+        }
+
+        const std::vector<double> startValues = map_->toVector(start);
+        // Made here rather than in setup() so that parameters changed between solves take effect.
+        generator_ = makeSuccessorGenerator();
+        graph_ = std::make_unique<JointLatticeGraph>(si_, *map_, *generator_);
+        heuristic_ = std::make_unique<JointDistanceHeuristic>(*graph_, heuristicScale_, truncateHeuristic_);
+        search_ = std::make_unique<ARAStar>(*graph_, *heuristic_);
+        graph_->reset(startValues.data(), targets, graphOptions_, std::move(inRegion));
+        search_->recordExpansions(recordExpansions_);
+        search_->reset(searchOptions_);
+        searchStarted_ = true;
+        return ob::PlannerStatus::UNKNOWN;
+    }
+
+    void ARAStarPlanner::updateProgress()
+    {
+        epsilon_.store(search_->epsilon(), std::memory_order_relaxed);
+        expansions_.store(search_->expansions(), std::memory_order_relaxed);
+        iterations_.store(search_->iterations(), std::memory_order_relaxed);
+        distanceQueries_.store(generatorDistanceQueries(), std::memory_order_relaxed);
+        collisionChecks_.store(graph_->edgeChecks(), std::memory_order_relaxed);
+        latticeStates_ = graph_->stateCount();
+    }
+
+    void ARAStarPlanner::publishSolution()
+    {
+        const std::vector<StateId> states = search_->path();
+        auto path = std::make_shared<og::PathGeometric>(si_);
+        ob::State *state = si_->allocState();
+        for (const StateId id : states)
+        {
+            if (graph_->isTerminal(id))
+                continue;
+            map_->fromVector(graph_->lattice().values(id), state);
+            path->append(state);
+        }
+        si_->freeState(state);
+
+        const ob::Cost cost = path->cost(opt_);
+        const bool optimal = search_->finished();
+        if (!(cost.value() < publishedCost_) && !optimal)
+            return;
+        publishedCost_ = std::min(publishedCost_, cost.value());
+        bestCost_.store(publishedCost_);
+
+        ob::PlannerSolution solution(path);
+        solution.setPlannerName(getName());
+        solution.setOptimized(opt_, cost, optimal);
+        pdef_->addSolutionPath(solution);
+        if (const auto &callback = pdef_->getIntermediateSolutionCallback())
+        {
+            // Start to goal, both included (OMPL's planners differ here; see docs/api.md).
+            std::vector<const ob::State *> view(path->getStates().begin(), path->getStates().end());
+            callback(this, view, cost);
+        }
+    }
+
+    ob::PlannerStatus ARAStarPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        const auto started = std::chrono::steady_clock::now();
+        if (!searchStarted_)
+        {
+            const ob::PlannerStatus status = startSearch(ptc);
+            if (status != ob::PlannerStatus::UNKNOWN)
+                return status;
+        }
+        else if (search_->finished() || exhausted_)
+            return publishedCost_ < kInf ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::TIMEOUT;
+
+        const double firstDeadline = planningTime_;
+        const double totalDeadline = repairTime_;
+        bool timeUp = false;
+        const auto stop = [&]() {
+            updateProgress();
+            if (ptc())
+                return true;
+            if (graph_->stateCount() > maxStates_)
+            {
+                memoryLimitHit_ = true;
+                return true;
+            }
+            const double elapsed = secondsSince(started);
+            timeUp = elapsed >= (publishedCost_ < kInf ? totalDeadline : firstDeadline);
+            return timeUp;
+        };
+
+        for (;;)
+        {
+            const ARAStar::Outcome outcome = search_->search(stop);
+            updateProgress();
+            if (outcome == ARAStar::Outcome::Solved)
+            {
+                if (publishedCost_ == kInf)
+                {
+                    firstSolutionTime_ = secondsSince(started);
+                    firstSolutionExpansions_ = search_->expansions();
+                }
+                publishSolution();
+                if (search_->finished() || repairTime_ == 0.0 || opt_->isSatisfied(ob::Cost(publishedCost_)))
+                    break;
+                search_->nextIteration();
+                if (stop())
+                    break;
+                continue;
+            }
+            if (outcome == ARAStar::Outcome::Exhausted)
+            {
+                exhausted_ = true;
+                if (publishedCost_ == kInf)
+                    OMPL_INFORM("%s: the lattice holds no path to the goal (%lu states); try a shorter "
+                                "primitive_length", getName().c_str(), (unsigned long)graph_->stateCount());
+            }
+            break;
+        }
+        if (memoryLimitHit_)
+            OMPL_WARN("%s: memory limit: stopped at max_states = %lu lattice states", getName().c_str(), maxStates_);
+        updateProgress();
+        latticeStates_ = graph_->stateCount();
+        OMPL_INFORM("%s: %lu expansions, %lu states, epsilon %g, cost %s", getName().c_str(),
+                    (unsigned long)search_->expansions(), (unsigned long)graph_->stateCount(), search_->epsilon(),
+                    toString(publishedCost_).c_str());
+        return publishedCost_ < kInf ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::TIMEOUT;
+    }
+
+    void ARAStarPlanner::getPlannerData(ob::PlannerData &data) const
+    {
+        Planner::getPlannerData(data);
+        data.properties["first solution time REAL"] = publishedCost_ < kInf ? toString(firstSolutionTime_) : "inf";
+        data.properties["first solution expansions INTEGER"] =
+            publishedCost_ < kInf ? std::to_string(firstSolutionExpansions_) : "";
+        data.properties["final expansions INTEGER"] = std::to_string(expansions_.load());
+        data.properties["final epsilon REAL"] = toString(epsilon_.load());
+        data.properties["lattice states INTEGER"] = std::to_string(latticeStates_);
+        data.properties["search exhausted BOOLEAN"] = exhausted_ ? "1" : "0";
+        data.properties["memory limit reached BOOLEAN"] = memoryLimitHit_ ? "1" : "0";
+    }
+
+    std::vector<std::vector<double>> ARAStarPlanner::expandedStates() const
+    {
+        std::vector<std::vector<double>> states;
+        if (!search_ || !graph_)
+            return states;
+        for (const StateId id : search_->expansionOrder())
+        {
+            const double *v = graph_->lattice().values(id);
+            states.emplace_back(v, v + graph_->lattice().dimension());
+        }
+        return states;
+    }
+}  // namespace burstar

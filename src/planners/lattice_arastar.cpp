@@ -1,0 +1,13 @@
+#include "burstar/planners/lattice_arastar.h"
+
+namespace burstar
+{
+    LatticeARAstar::LatticeARAstar(const ompl::base::SpaceInformationPtr &si) : ARAStarPlanner(si, "LatticeARAstar")
+    {
+    }
+
+    std::unique_ptr<SuccessorGenerator> LatticeARAstar::makeSuccessorGenerator()
+    {
+        return std::make_unique<FixedPrimitives>();
+    }
+}  // namespace burstar

@@ -1,0 +1,229 @@
+#include "burstar/search/arastar.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace burstar
+{
+    ARAStar::ARAStar(SearchGraph &graph, Heuristic &heuristic) : graph_(graph), heuristic_(heuristic)
+    {
+    }
+
+    void ARAStar::reset(const Options &options)
+    {
+        options_ = options;
+        epsilon_ = std::max(options.initialEpsilon, options.finalEpsilon);
+        finished_ = false;
+        iteration_ = 1;
+        expansions_ = 0;
+        iterations_ = 0;
+        nodes_.clear();
+        heap_.clear();
+        heapKeys_.clear();
+        incons_.clear();
+        expansionOrder_.clear();
+        const StateId start = graph_.startState();
+        node(start).g = 0.0;
+        heapPush(start);
+    }
+
+    ARAStar::Node &ARAStar::node(StateId id)
+    {
+        if (id >= nodes_.size())
+            nodes_.resize(std::max<std::size_t>(std::size_t(id) + 1, graph_.stateCount()));
+        return nodes_[id];
+    }
+
+    double ARAStar::heuristic(StateId id)
+    {
+        Node &n = node(id);
+        if (n.h < 0.0)
+            n.h = heuristic_.costToGo(id);
+        return n.h;
+    }
+
+    ARAStar::Key ARAStar::key(StateId id)
+    {
+        const double h = heuristic(id);
+        double inflated = epsilon_ * h;
+        if (options_.truncateInflatedHeuristic)
+            inflated = std::floor(inflated);
+        const Node &n = nodes_[id];
+        return {n.g + inflated, options_.tieBreak == TieBreak::SmallerHeuristic ? h : 0.0};
+    }
+
+    double ARAStar::goalCost() const
+    {
+        const StateId goal = graph_.goalState();
+        return goal < nodes_.size() ? nodes_[goal].g : kInfiniteCost;
+    }
+
+    // The heap follows SMPL's sift rules exactly (an element rises past equal keys; sinking prefers the right
+    // child unless the left is strictly smaller), so that TieBreak::None reproduces the authors' order.
+    void ARAStar::heapPush(StateId id)
+    {
+        const Key k = key(id);
+        nodes_[id].heapIndex = std::uint32_t(heap_.size());
+        heap_.push_back(id);
+        heapKeys_.push_back(k);
+        heapSiftUp(nodes_[id].heapIndex);
+    }
+
+    void ARAStar::heapSiftUp(std::uint32_t index)
+    {
+        const StateId id = heap_[index];
+        const Key k = heapKeys_[index];
+        while (index > 0)
+        {
+            const std::uint32_t parent = (index - 1) / 2;
+            if (less(heapKeys_[parent], k))
+                break;
+            heap_[index] = heap_[parent];
+            heapKeys_[index] = heapKeys_[parent];
+            nodes_[heap_[index]].heapIndex = index;
+            index = parent;
+        }
+        heap_[index] = id;
+        heapKeys_[index] = k;
+        nodes_[id].heapIndex = index;
+    }
+
+    void ARAStar::heapSiftDown(std::uint32_t index)
+    {
+        const auto count = std::uint32_t(heap_.size());
+        const StateId id = heap_[index];
+        const Key k = heapKeys_[index];
+        for (;;)
+        {
+            const std::uint32_t left = 2 * index + 1;
+            if (left >= count)
+                break;
+            const std::uint32_t right = left + 1;
+            const std::uint32_t child =
+                right < count && !less(heapKeys_[left], heapKeys_[right]) ? right : left;
+            if (!less(heapKeys_[child], k))
+                break;
+            heap_[index] = heap_[child];
+            heapKeys_[index] = heapKeys_[child];
+            nodes_[heap_[index]].heapIndex = index;
+            index = child;
+        }
+        heap_[index] = id;
+        heapKeys_[index] = k;
+        nodes_[id].heapIndex = index;
+    }
+
+    StateId ARAStar::heapPop()
+    {
+        const StateId top = heap_.front();
+        nodes_[top].heapIndex = kNotInHeap;
+        heap_.front() = heap_.back();
+        heapKeys_.front() = heapKeys_.back();
+        heap_.pop_back();
+        heapKeys_.pop_back();
+        if (!heap_.empty())
+        {
+            nodes_[heap_.front()].heapIndex = 0;
+            heapSiftDown(0);
+        }
+        return top;
+    }
+
+    void ARAStar::heapRebuild()
+    {
+        for (std::size_t i = 0; i < heap_.size(); ++i)
+        {
+            heapKeys_[i] = key(heap_[i]);
+            nodes_[heap_[i]].heapIndex = std::uint32_t(i);
+        }
+        for (std::size_t i = heap_.size() / 2; i-- > 0;)
+            heapSiftDown(std::uint32_t(i));
+    }
+
+    ARAStar::Outcome ARAStar::search(const std::function<bool()> &stop)
+    {
+        const StateId goal = graph_.goalState();
+        for (;;)
+        {
+            // The success test comes before the stop test, as in SMPL: a finished iteration is never lost.
+            const double goalG = goalCost();
+            if (heap_.empty())
+                return goalG < kInfiniteCost ? Outcome::Solved : Outcome::Exhausted;
+            if (heap_.front() == goal || heapKeys_.front().f >= goalG)
+            {
+                ++iterations_;
+                if (epsilon_ <= options_.finalEpsilon)
+                    finished_ = true;
+                return Outcome::Solved;
+            }
+            if (stop())
+                return Outcome::Interrupted;
+
+            const StateId state = heapPop();
+            Node &expanded = nodes_[state];
+            if (recordExpansions_ && expanded.closedIn == 0)
+                expansionOrder_.push_back(state);
+            expanded.closedIn = iteration_;
+            ++expansions_;
+            const double g = expanded.g;
+
+            successors_.clear();
+            graph_.successors(state, successors_);
+            for (const Successor &succ : successors_)
+            {
+                Node &next = node(succ.state);
+                const double candidate = g + succ.cost;
+                if (!(candidate < next.g))
+                    continue;
+                next.g = candidate;
+                next.parent = state;
+                if (next.closedIn == iteration_)
+                {
+                    if (!next.inIncons)
+                    {
+                        next.inIncons = true;
+                        incons_.push_back(succ.state);
+                    }
+                }
+                else if (next.heapIndex != kNotInHeap)
+                {
+                    heapKeys_[next.heapIndex] = key(succ.state);
+                    heapSiftUp(next.heapIndex);
+                }
+                else
+                    heapPush(succ.state);
+            }
+        }
+    }
+
+    void ARAStar::nextIteration()
+    {
+        epsilon_ = std::max(epsilon_ - options_.epsilonStep, options_.finalEpsilon);
+        ++iteration_;
+        for (const StateId id : incons_)
+        {
+            Node &n = nodes_[id];
+            n.inIncons = false;
+            if (n.heapIndex == kNotInHeap)
+            {
+                n.heapIndex = std::uint32_t(heap_.size());
+                heap_.push_back(id);
+                heapKeys_.push_back({});
+            }
+        }
+        incons_.clear();
+        heapRebuild();
+    }
+
+    std::vector<StateId> ARAStar::path() const
+    {
+        std::vector<StateId> states;
+        const StateId goal = graph_.goalState();
+        if (goalCost() == kInfiniteCost)
+            return states;
+        for (StateId s = goal; s != kNoState; s = nodes_[s].parent)
+            states.push_back(s);
+        std::reverse(states.begin(), states.end());
+        return states;
+    }
+}  // namespace burstar

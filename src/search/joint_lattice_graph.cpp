@@ -1,0 +1,165 @@
+#include "burstar/search/joint_lattice_graph.h"
+
+#include <cmath>
+
+#include <boost/math/constants/constants.hpp>
+
+namespace ob = ompl::base;
+
+namespace burstar
+{
+    namespace
+    {
+        constexpr double kPi = boost::math::constants::pi<double>();
+        constexpr double kDegree = kPi / 180.0;
+
+        enum : std::uint8_t
+        {
+            kUntried = 0,
+            kConnected = 1,
+            kBlocked = 2
+        };
+    }  // namespace
+
+    JointLatticeGraph::JointLatticeGraph(ob::SpaceInformationPtr si, const JointVectorMap &map,
+                                         SuccessorGenerator &generator)
+      : si_(std::move(si)), map_(map), generator_(generator), from_(si_->allocState()), to_(si_->allocState())
+    {
+    }
+
+    JointLatticeGraph::~JointLatticeGraph()
+    {
+        si_->freeState(from_);
+        si_->freeState(to_);
+    }
+
+    void JointLatticeGraph::reset(const double *start, const std::vector<std::vector<double>> &goals,
+                                  const Options &options, std::function<bool(const double *)> inGoalRegion)
+    {
+        options_ = options;
+        inGoalRegion_ = std::move(inGoalRegion);
+        JointLattice::Joints joints{map_.lower(), map_.upper(), {}};
+        for (std::size_t j = 0; j < map_.size(); ++j)
+            joints.wraps.push_back(map_.wraps(j) ? 1 : 0);
+        lattice_.reset(joints, start, options.resolution);
+
+        targets_.clear();
+        for (const auto &goal : goals)
+            targets_.push_back(lattice_.addOffGrid(goal.data()));
+        const bool needTerminal = targets_.size() != 1 || inGoalRegion_;
+        terminal_ = needTerminal ? lattice_.addOffGrid(goals.empty() ? start : goals.front().data()) : kNoState;
+        goal_ = needTerminal ? terminal_ : targets_.front();
+        connection_.clear();
+        edgeChecks_ = 0;
+
+        // The authors' lattice: span / round(span / 1 deg) per joint, from the lower limit.
+        degreeSpacing_.resize(map_.size());
+        for (std::size_t j = 0; j < map_.size(); ++j)
+        {
+            const double span = map_.upper()[j] - map_.lower()[j];
+            degreeSpacing_[j] = span / std::max(1.0, std::round(span / kDegree));
+        }
+    }
+
+    double JointLatticeGraph::distance(const double *a, const double *b) const
+    {
+        double sum = 0.0;
+        for (std::size_t j = 0; j < lattice_.dimension(); ++j)
+        {
+            double d = std::abs(a[j] - b[j]);
+            if (map_.wraps(j) && d > kPi)
+                d = 2.0 * kPi - d;
+            sum += d * d;
+        }
+        return std::sqrt(sum);
+    }
+
+    double JointLatticeGraph::edgeCost(StateId from, StateId to) const
+    {
+        if (to == terminal_)
+            return 0.0;
+        const double *a = lattice_.values(from);
+        const double *b = lattice_.values(to);
+        if (options_.edgeCost == EdgeCost::Euclidean)
+            return distance(a, b);
+        double cells = 0.0;
+        const auto &lower = map_.lower();
+        for (std::size_t j = 0; j < lattice_.dimension(); ++j)
+            cells += std::abs(std::floor((a[j] - lower[j]) / degreeSpacing_[j] + 0.5) -
+                              std::floor((b[j] - lower[j]) / degreeSpacing_[j] + 0.5));
+        return 10.0 * cells;
+    }
+
+    bool JointLatticeGraph::motionValid(const double *from, const double *to)
+    {
+        ++edgeChecks_;
+        map_.fromVector(from, from_);
+        map_.fromVector(to, to_);
+        return si_->checkMotion(from_, to_);
+    }
+
+    void JointLatticeGraph::connectToGoals(StateId state, std::vector<Successor> &out)
+    {
+        if (!options_.goalConnection)
+            return;
+        const std::size_t targets = targets_.size();
+        if (connection_.size() < lattice_.size() * targets)
+            connection_.resize(2 * lattice_.size() * targets, kUntried);
+        for (std::size_t t = 0; t < targets; ++t)
+        {
+            std::uint8_t &known = connection_[std::size_t(state) * targets + t];
+            if (known == kUntried)
+                known = motionValid(lattice_.values(state), lattice_.values(targets_[t])) ? kConnected : kBlocked;
+            if (known == kConnected)
+                out.push_back({targets_[t], edgeCost(state, targets_[t])});
+        }
+    }
+
+    void JointLatticeGraph::successors(StateId state, std::vector<Successor> &out)
+    {
+        if (state == terminal_)
+            return;
+        const bool isTarget = std::find(targets_.begin(), targets_.end(), state) != targets_.end();
+        if (isTarget || (inGoalRegion_ && lattice_.onGrid(state) && inGoalRegion_(lattice_.values(state))))
+        {
+            if (terminal_ != kNoState)
+                out.push_back({terminal_, 0.0});
+            if (isTarget)
+                return;
+        }
+        if (!lattice_.onGrid(state))
+            return;
+
+        if (options_.goalConnectionFirst)
+            connectToGoals(state, out);
+        moves_.clear();
+        // The lattice may grow (and move its storage) below, so work on a copy of the state's values.
+        const double *q = lattice_.values(state);
+        generator_.moves(q, lattice_, moves_);
+        for (const Move &move : moves_)
+        {
+            const StateId next = lattice_.neighbour(state, move.joint, move.steps);
+            if (next == kNoState)
+                continue;
+            if (!move.certified && !motionValid(lattice_.values(state), lattice_.values(next)))
+                continue;
+            out.push_back({next, edgeCost(state, next)});
+        }
+        if (!options_.goalConnectionFirst)
+            connectToGoals(state, out);
+    }
+
+    double JointDistanceHeuristic::costToGo(StateId state)
+    {
+        if (graph_.isTerminal(state))
+            return 0.0;
+        const double *q = graph_.lattice().values(state);
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const StateId target : graph_.goalTargets())
+            nearest = std::min(nearest, graph_.distance(q, graph_.lattice().values(target)));
+        if (graph_.goalTargets().empty())
+            nearest = 0.0;
+        const double h = scale_ * nearest;
+        return truncate_ ? std::floor(h) : h;
+    }
+}  // namespace burstar

@@ -1,0 +1,17 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per test file; each sees the source tree and the shared data set beside the checkout.
+get_filename_component(BURSTAR_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+file(GLOB BURSTAR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(test_source ${BURSTAR_TEST_SOURCES})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_executable(${test_name} ${test_source})
+  target_link_libraries(${test_name} PRIVATE burstar GTest::gtest GTest::gtest_main)
+  target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${test_name} PRIVATE
+    BURSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BURSTAR_SHARED_DIR="${BURSTAR_SHARED_DIR}"
+    BURSTAR_CLI="$<TARGET_FILE:burstar_cli>")
+  add_dependencies(${test_name} burstar_cli)
+  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
