@@ -1,0 +1,469 @@
+#include "burstar/robot/urdf_loader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include <boost/math/constants/constants.hpp>
+#include <ompl/util/Console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "burstar/error.h"
+
+namespace burstar
+{
+    namespace
+    {
+        std::string quoted(const std::string &kind, const std::string &name)
+        {
+            return kind + " '" + name + "'";
+        }
+
+        std::string numberText(double value)
+        {
+            std::ostringstream out;
+            out << value;
+            return out.str();
+        }
+
+        bool isMovable(int urdfType)
+        {
+            return urdfType == urdf::Joint::REVOLUTE || urdfType == urdf::Joint::CONTINUOUS ||
+                   urdfType == urdf::Joint::PRISMATIC;
+        }
+
+        std::string readFile(const std::string &path)
+        {
+            std::error_code ignored;
+            if (!std::filesystem::is_regular_file(path, ignored))
+                throw InputError(path, "", "cannot read file");
+            std::ifstream in(path, std::ios::binary);
+            if (!in)
+                throw InputError(path, "", "cannot read file");
+            std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+            if (in.bad())
+                throw InputError(path, "", "cannot read file");
+            return text;
+        }
+
+        /// Turns a parsed URDF (and SRDF) into a RobotModel, naming file and element for anything it cannot use.
+        class RobotBuilder
+        {
+        public:
+            RobotBuilder(const urdf::ModelInterface &model, std::map<std::string, int> collisionCounts,
+                         const std::string &urdfName, const std::string &srdfName)
+              : model_(model), collisionCounts_(std::move(collisionCounts)), urdfName_(urdfName), srdfName_(srdfName)
+            {
+            }
+
+            std::shared_ptr<const RobotModel> build(const TiXmlElement *srdfRoot)
+            {
+                collectLinks(model_.getRoot());
+                for (std::size_t k = 0; k < order_.size(); ++k)
+                    index_[order_[k]->name] = static_cast<int>(k);
+                rejectUnsupportedJoints();
+
+                const TiXmlElement *group = srdfRoot ? srdfRoot->FirstChildElement("group") : nullptr;
+                if (group)
+                    chainFromGroup(*srdfRoot, *group);
+                else
+                    chainFromLongestPath();
+
+                std::vector<Link> links;
+                std::vector<Joint> joints;
+                std::vector<std::string> frozen;
+                links.reserve(order_.size());
+                for (const auto &urdfLink : order_)
+                    links.push_back(makeLink(*urdfLink, joints, frozen));
+                if (joints.empty())
+                    throw InputError(urdfName_, quoted("robot", model_.getName()),
+                                     "at least one revolute, continuous or prismatic joint to plan for");
+                if (!frozen.empty())
+                {
+                    std::string list;
+                    for (const auto &entry : frozen)
+                        list += (list.empty() ? "" : ", ") + entry;
+                    OMPL_INFORM("burstar: robot '%s': joints outside the planning chain are held fixed at: %s",
+                                model_.getName().c_str(), list.c_str());
+                }
+
+                std::vector<std::pair<int, int>> disabled;
+                if (srdfRoot)
+                    disabled = disabledPairs(*srdfRoot);
+                return std::make_shared<const RobotModel>(model_.getName(), std::move(links), std::move(joints),
+                                                          std::move(disabled));
+            }
+
+        private:
+            /// Depth-first preorder: parents first, and the links of one branch stay together.
+            void collectLinks(const urdf::LinkConstSharedPtr &link)
+            {
+                order_.push_back(link);
+                for (const auto &child : link->child_links)
+                    collectLinks(child);
+            }
+
+            void rejectUnsupportedJoints() const
+            {
+                for (const auto &link : order_)
+                {
+                    const auto &joint = link->parent_joint;
+                    if (joint && (joint->type == urdf::Joint::FLOATING || joint->type == urdf::Joint::PLANAR))
+                        throw InputError(urdfName_, quoted("joint", joint->name),
+                                         std::string(joint->type == urdf::Joint::FLOATING ? "floating" : "planar") +
+                                             " joints are not supported (use revolute, continuous, prismatic or "
+                                             "fixed)");
+                }
+            }
+
+            /// The first SRDF group names the chain; MoveIt accepts <chain>, <joint>, <link> and <group>
+            /// children, and so do we. Fixed joints named in the group carry no motion and are skipped.
+            void chainFromGroup(const TiXmlElement &srdfRoot, const TiXmlElement &group)
+            {
+                std::set<std::string> named;
+                collectGroup(srdfRoot, group, named, 0);
+                for (const auto &name : named)
+                {
+                    const auto joint = model_.getJoint(name);
+                    if (joint && isMovable(joint->type))
+                        chain_.insert(name);
+                }
+                if (chain_.empty())
+                    throw InputError(srdfName_, quoted("group", attribute(group, "name")),
+                                     "at least one revolute, continuous or prismatic joint");
+            }
+
+            static std::string attribute(const TiXmlElement &element, const char *name)
+            {
+                const char *value = element.Attribute(name);
+                return value ? value : "";
+            }
+
+            std::string requiredAttribute(const TiXmlElement &element, const char *name,
+                                          const std::string &field) const
+            {
+                const char *value = element.Attribute(name);
+                if (!value || !*value)
+                    throw InputError(srdfName_, field, std::string("a '") + name + "' attribute");
+                return value;
+            }
+
+            urdf::LinkConstSharedPtr requiredLink(const std::string &name, const std::string &field) const
+            {
+                auto link = model_.getLink(name);
+                if (!link)
+                    throw InputError(srdfName_, field, "a link of " + urdfName_);
+                return link;
+            }
+
+            void collectGroup(const TiXmlElement &srdfRoot, const TiXmlElement &group, std::set<std::string> &named,
+                              int depth) const
+            {
+                const std::string groupField = quoted("group", attribute(group, "name"));
+                if (depth > 16)
+                    throw InputError(srdfName_, groupField, "subgroups that do not include each other in a cycle");
+                for (const TiXmlElement *element = group.FirstChildElement(); element;
+                     element = element->NextSiblingElement())
+                {
+                    const std::string kind = element->ValueStr();
+                    if (kind == "chain")
+                    {
+                        const std::string base = requiredAttribute(*element, "base_link", groupField + " chain");
+                        const std::string tip = requiredAttribute(*element, "tip_link", groupField + " chain");
+                        requiredLink(base, groupField + " chain " + quoted("base_link", base));
+                        auto link = requiredLink(tip, groupField + " chain " + quoted("tip_link", tip));
+                        for (; link && link->name != base; link = link->getParent())
+                            if (link->parent_joint)
+                                named.insert(link->parent_joint->name);
+                        if (!link)
+                            throw InputError(srdfName_, groupField + " chain " + quoted("tip_link", tip),
+                                             "a link below base_link '" + base + "'");
+                    }
+                    else if (kind == "joint")
+                    {
+                        const std::string name = requiredAttribute(*element, "name", groupField + " joint");
+                        if (!model_.getJoint(name))
+                            throw InputError(srdfName_, groupField + " " + quoted("joint", name),
+                                             "a joint of " + urdfName_);
+                        named.insert(name);
+                    }
+                    else if (kind == "link")
+                    {
+                        const std::string name = requiredAttribute(*element, "name", groupField + " link");
+                        auto link = requiredLink(name, groupField + " " + quoted("link", name));
+                        if (link->parent_joint)
+                            named.insert(link->parent_joint->name);
+                    }
+                    else if (kind == "group")
+                    {
+                        const std::string name = requiredAttribute(*element, "name", groupField + " group");
+                        const TiXmlElement *subgroup = srdfRoot.FirstChildElement("group");
+                        while (subgroup && attribute(*subgroup, "name") != name)
+                            subgroup = subgroup->NextSiblingElement("group");
+                        if (!subgroup)
+                            throw InputError(srdfName_, groupField + " " + quoted("group", name),
+                                             "a group defined in the same file");
+                        collectGroup(srdfRoot, *subgroup, named, depth + 1);
+                    }
+                }
+            }
+
+            /// Without a group, plan for the root-to-leaf path with the most movable joints; the first such path
+            /// in depth-first order wins a tie, so the choice does not depend on anything but the file.
+            void chainFromLongestPath()
+            {
+                std::vector<std::string> path, best;
+                longestPath(model_.getRoot(), path, best);
+                chain_.insert(best.begin(), best.end());
+            }
+
+            void longestPath(const urdf::LinkConstSharedPtr &link, std::vector<std::string> &path,
+                             std::vector<std::string> &best) const
+            {
+                const auto &joint = link->parent_joint;
+                const bool counted = joint && isMovable(joint->type);
+                if (counted)
+                    path.push_back(joint->name);
+                if (link->child_links.empty() && path.size() > best.size())
+                    best = path;
+                for (const auto &child : link->child_links)
+                    longestPath(child, path, best);
+                if (counted)
+                    path.pop_back();
+            }
+
+            Eigen::Isometry3d toIsometry(const urdf::Pose &pose, const std::string &field) const
+            {
+                const auto &p = pose.position;
+                const auto &r = pose.rotation;
+                const Eigen::Quaterniond rotation(r.w, r.x, r.y, r.z);
+                if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
+                    !rotation.coeffs().allFinite() || rotation.norm() < 1e-9)
+                    throw InputError(urdfName_, field, "a finite position and orientation");
+                Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
+                result.linear() = rotation.normalized().toRotationMatrix();
+                result.translation() = Eigen::Vector3d(p.x, p.y, p.z);
+                return result;
+            }
+
+            double positiveSize(double value, const std::string &field) const
+            {
+                if (!std::isfinite(value) || value <= 0.0)
+                    throw InputError(urdfName_, field, "a positive finite size (got " + numberText(value) + ")");
+                return value;
+            }
+
+            std::vector<Shape> collisionShapes(const urdf::Link &link) const
+            {
+                std::vector<urdf::CollisionSharedPtr> collisions = link.collision_array;
+                if (collisions.empty() && link.collision)
+                    collisions.push_back(link.collision);
+                const std::string field = quoted("link", link.name) + " collision";
+                // urdfdom logs a <collision> it cannot read and drops it; a robot missing a piece of its geometry
+                // would collide silently, so refuse the file instead.
+                const auto written = collisionCounts_.find(link.name);
+                if (written != collisionCounts_.end() && written->second != static_cast<int>(collisions.size()))
+                    throw InputError(urdfName_, field,
+                                     "a <geometry> with one sphere, box or cylinder and numeric sizes and origin "
+                                     "(urdfdom could not read one of the link's collision elements)");
+                std::vector<Shape> shapes;
+                for (const auto &collision : collisions)
+                {
+                    if (!collision->geometry)
+                        throw InputError(urdfName_, field, "a geometry element");
+                    const Eigen::Isometry3d pose = toIsometry(collision->origin, field + " origin");
+                    switch (collision->geometry->type)
+                    {
+                        case urdf::Geometry::SPHERE:
+                        {
+                            const auto &sphere = static_cast<const urdf::Sphere &>(*collision->geometry);
+                            const double radius = positiveSize(sphere.radius, field + " sphere radius");
+                            shapes.push_back(Shape::sphere(radius, pose));
+                            break;
+                        }
+                        case urdf::Geometry::BOX:
+                        {
+                            const auto &dim = static_cast<const urdf::Box &>(*collision->geometry).dim;
+                            const Eigen::Vector3d sides(positiveSize(dim.x, field + " box size"),
+                                                        positiveSize(dim.y, field + " box size"),
+                                                        positiveSize(dim.z, field + " box size"));
+                            shapes.push_back(Shape::box(sides, pose));
+                            break;
+                        }
+                        case urdf::Geometry::CYLINDER:
+                        {
+                            const auto &cylinder = static_cast<const urdf::Cylinder &>(*collision->geometry);
+                            shapes.push_back(Shape::cylinder(positiveSize(cylinder.radius, field + " cylinder radius"),
+                                                             positiveSize(cylinder.length, field + " cylinder length"),
+                                                             pose));
+                            break;
+                        }
+                        case urdf::Geometry::MESH:
+                            throw InputError(urdfName_, field,
+                                             "mesh geometry is not supported (use spheres, boxes or cylinders)");
+                    }
+                }
+                return shapes;
+            }
+
+            Link makeLink(const urdf::Link &urdfLink, std::vector<Joint> &joints,
+                          std::vector<std::string> &frozen) const
+            {
+                Link link;
+                link.name = urdfLink.name;
+                link.shapes = collisionShapes(urdfLink);
+                const auto &urdfJoint = urdfLink.parent_joint;
+                if (!urdfJoint)
+                    return link;
+                link.parent = index_.at(urdfJoint->parent_link_name);
+                const std::string field = quoted("joint", urdfJoint->name);
+                link.origin = toIsometry(urdfJoint->parent_to_joint_origin_transform, field + " origin");
+                if (!isMovable(urdfJoint->type))
+                    return link;
+
+                Joint joint;
+                joint.name = urdfJoint->name;
+                joint.type = urdfJoint->type == urdf::Joint::REVOLUTE     ? JointType::Revolute
+                             : urdfJoint->type == urdf::Joint::CONTINUOUS ? JointType::Continuous
+                                                                          : JointType::Prismatic;
+                const auto &a = urdfJoint->axis;
+                const Eigen::Vector3d axis(a.x, a.y, a.z);
+                if (!axis.allFinite() || axis.norm() < 1e-9)
+                    throw InputError(urdfName_, field + " axis", "a non-zero finite vector");
+                joint.axis = axis.normalized();
+
+                const bool inChain = chain_.count(joint.name) > 0;
+                if (joint.type == JointType::Continuous)
+                {
+                    joint.lower = -boost::math::constants::pi<double>();
+                    joint.upper = boost::math::constants::pi<double>();
+                }
+                else
+                {
+                    if (!urdfJoint->limits)
+                        throw InputError(urdfName_, field + " limit", "a <limit> element with lower and upper");
+                    joint.lower = urdfJoint->limits->lower;
+                    joint.upper = urdfJoint->limits->upper;
+                    // A joint held fixed may be pinned by lower == upper; a planned one needs room to move.
+                    const bool ordered = inChain ? joint.lower < joint.upper : joint.lower <= joint.upper;
+                    if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper) || !ordered)
+                        throw InputError(urdfName_, field + " limit",
+                                         std::string(inChain ? "lower < upper" : "lower <= upper") + " (got lower=" +
+                                             numberText(joint.lower) + ", upper=" + numberText(joint.upper) + ")");
+                }
+
+                if (inChain)
+                {
+                    joint.link = index_.at(urdfLink.name);
+                    link.joint = static_cast<int>(joints.size());
+                    joints.push_back(joint);
+                    return link;
+                }
+
+                // Off the chain: fold the motion at the held position into the fixed origin.
+                const double held = std::clamp(0.0, joint.lower, joint.upper);
+                if (joint.type == JointType::Prismatic)
+                    link.origin.translate(held * joint.axis);
+                else
+                    link.origin.rotate(Eigen::AngleAxisd(held, joint.axis));
+                frozen.push_back(joint.name + "=" + numberText(held));
+                return link;
+            }
+
+            std::vector<std::pair<int, int>> disabledPairs(const TiXmlElement &srdfRoot) const
+            {
+                std::vector<std::pair<int, int>> pairs;
+                for (const TiXmlElement *element = srdfRoot.FirstChildElement("disable_collisions"); element;
+                     element = element->NextSiblingElement("disable_collisions"))
+                {
+                    const std::string first = requiredAttribute(*element, "link1", "disable_collisions");
+                    const std::string second = requiredAttribute(*element, "link2", "disable_collisions");
+                    const auto a = index_.find(first);
+                    if (a == index_.end())
+                        throw InputError(srdfName_, "disable_collisions " + quoted("link1", first),
+                                         "a link of " + urdfName_);
+                    const auto b = index_.find(second);
+                    if (b == index_.end())
+                        throw InputError(srdfName_, "disable_collisions " + quoted("link2", second),
+                                         "a link of " + urdfName_);
+                    pairs.emplace_back(a->second, b->second);
+                }
+                return pairs;
+            }
+
+            const urdf::ModelInterface &model_;
+            const std::map<std::string, int> collisionCounts_;  ///< <collision> elements per link in the XML
+            const std::string &urdfName_;
+            const std::string &srdfName_;
+            std::vector<urdf::LinkConstSharedPtr> order_;
+            std::map<std::string, int> index_;
+            std::set<std::string> chain_;
+        };
+
+        std::shared_ptr<const RobotModel> buildRobot(const std::string &urdfXml, const std::string *srdfXml,
+                                                     const std::string &urdfName, const std::string &srdfName)
+        {
+            urdf::ModelInterfaceSharedPtr model;
+            try
+            {
+                model = urdf::parseURDF(urdfXml);
+            }
+            catch (const std::exception &)
+            {
+                model.reset();
+            }
+            if (!model || !model->getRoot())
+                throw InputError(urdfName, "", "not a valid URDF document");
+
+            std::map<std::string, int> collisionCounts;
+            TiXmlDocument urdfDocument;
+            urdfDocument.Parse(urdfXml.c_str());
+            if (const TiXmlElement *robot = urdfDocument.RootElement())
+                for (const TiXmlElement *link = robot->FirstChildElement("link"); link;
+                     link = link->NextSiblingElement("link"))
+                {
+                    int count = 0;
+                    for (const TiXmlElement *collision = link->FirstChildElement("collision"); collision;
+                         collision = collision->NextSiblingElement("collision"))
+                        ++count;
+                    if (const char *name = link->Attribute("name"))
+                        collisionCounts[name] = count;
+                }
+
+            TiXmlDocument srdf;
+            const TiXmlElement *srdfRoot = nullptr;
+            if (srdfXml)
+            {
+                srdf.Parse(srdfXml->c_str());
+                if (srdf.Error())
+                    throw InputError(srdfName, "", std::string("not a valid SRDF document (") + srdf.ErrorDesc() + ")");
+                srdfRoot = srdf.RootElement();
+                if (!srdfRoot || srdfRoot->ValueStr() != "robot")
+                    throw InputError(srdfName, "", "not a valid SRDF document (the root element must be <robot>)");
+            }
+            return RobotBuilder(*model, std::move(collisionCounts), urdfName, srdfName).build(srdfRoot);
+        }
+    }  // namespace
+
+    std::shared_ptr<const RobotModel> loadRobot(const std::string &urdfPath, const std::string &srdfPath)
+    {
+        const std::string urdfXml = readFile(urdfPath);
+        if (srdfPath.empty())
+            return buildRobot(urdfXml, nullptr, urdfPath, srdfPath);
+        const std::string srdfXml = readFile(srdfPath);
+        return buildRobot(urdfXml, &srdfXml, urdfPath, srdfPath);
+    }
+
+    std::shared_ptr<const RobotModel> parseRobot(const std::string &urdfXml, const std::string &srdfXml,
+                                                 const std::string &urdfName, const std::string &srdfName)
+    {
+        return buildRobot(urdfXml, srdfXml.empty() ? nullptr : &srdfXml, urdfName, srdfName);
+    }
+}  // namespace burstar
