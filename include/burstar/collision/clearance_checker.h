@@ -38,12 +38,15 @@ namespace burstar
                                  std::shared_ptr<const RobotModel> robot, const Scene &scene, Options options);
         ~ClearanceValidityChecker() override;
 
-        // OMPL interface.
+        // OMPL interface. isValid: within bounds, no robot-world contact, no self-contact (when checked).
+        // clearance: the robot-world distance minus margin(); contact counts as distance 0 (FCL reports no depth),
+        // +inf without obstacles. Self-collision does not enter the clearance.
         bool isValid(const ompl::base::State *state) const override;
         bool isValid(const ompl::base::State *state, double &dist) const override;
         double clearance(const ompl::base::State *state) const override;
 
-        // The clearance extension.
+        // The clearance extension. After an early stop, validity is still exact (a contact check finishes the
+        // query), links not finished and selfClearance read 0, which no caller can over-trust.
         bool computeClearance(const ompl::base::State *state, ClearanceReport &report,
                               double stopBelow = -std::numeric_limits<double>::infinity()) const override;
 

@@ -19,6 +19,7 @@ namespace burstar
     public:
         JointBoxGoal(const ompl::base::SpaceInformationPtr &si, std::vector<double> lower, std::vector<double> upper);
 
+        using ompl::base::GoalSampleableRegion::isSatisfied;
         bool isSatisfied(const ompl::base::State *state, double *distance) const override;
         double distanceGoal(const ompl::base::State *state) const override;
         void sampleGoal(ompl::base::State *state) const override;

@@ -1,0 +1,154 @@
+// burstar check: validity, clearance, per-link distances and enclosing radii of one configuration, as JSON.
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/util/Console.h>
+
+#include "burstar/collision/clearance_checker.h"
+#include "burstar/collision/collision_world.h"
+#include "burstar/error.h"
+#include "burstar/problem/planning_problem.h"
+#include "burstar/robot/urdf_loader.h"
+#include "burstar/scene/scene.h"
+#include "commands.h"
+#include "json.h"
+
+namespace burstar::cli
+{
+    namespace
+    {
+        const char *const kCheckUsage =
+            "usage: burstar check --robot URDF [--srdf SRDF] --scene SCENE.yaml --state Q\n"
+            "\n"
+            "Checks one configuration: validity (joint limits, contact with the world, self-contact), exact\n"
+            "clearance, each link's distance to the world and the joints' enclosing radii. Prints JSON:\n"
+            "  {\"valid\": bool, \"clearance\": metres, \"links\": [{\"name\": ..., \"distance\": ...}],\n"
+            "   \"radii\": [...], \"joints\": [...]}   (null stands for infinity)\n"
+            "\n"
+            "options:\n"
+            "  --robot URDF   robot description (sphere, box and cylinder collision geometry)\n"
+            "  --srdf SRDF    planning group and disabled self-collision pairs (optional)\n"
+            "  --scene FILE   MoveIt PlanningScene YAML\n"
+            "  --state Q      joint values in chain order (rad, m), separated by commas or spaces\n"
+            "  --help         this text\n";
+
+        // Splits "a,b c" into numbers; anything else is an InputError on --state naming what is expected.
+        std::vector<double> parseState(const std::string &text, const RobotModel &robot)
+        {
+            std::string expected = std::to_string(robot.dof()) + " joint values in chain order (";
+            for (std::size_t j = 0; j < robot.dof(); ++j)
+                expected += (j ? ", " : "") + robot.joints()[j].name;
+            expected += ") separated by commas or spaces";
+
+            std::vector<double> values;
+            std::size_t position = 0;
+            while (position < text.size())
+            {
+                const std::size_t begin = text.find_first_not_of(", \t\n", position);
+                if (begin == std::string::npos)
+                    break;
+                std::size_t end = text.find_first_of(", \t\n", begin);
+                if (end == std::string::npos)
+                    end = text.size();
+                const std::string token = text.substr(begin, end - begin);
+                char *stop = nullptr;
+                errno = 0;
+                const double value = std::strtod(token.c_str(), &stop);
+                if (stop != token.c_str() + token.size() || errno == ERANGE || !std::isfinite(value))
+                    throw InputError("command line", "--state", expected + "; '" + token + "' is not a number");
+                values.push_back(value);
+                position = end;
+            }
+            if (values.size() != robot.dof())
+                throw InputError("command line", "--state",
+                                 expected + "; got " + std::to_string(values.size()) + " values");
+            return values;
+        }
+    }  // namespace
+
+    int runCheck(int argc, char **argv)
+    {
+        std::map<std::string, std::string> values;
+        const std::vector<std::string> known = {"--robot", "--srdf", "--scene", "--state"};
+        for (int i = 1; i < argc; ++i)
+        {
+            std::string argument = argv[i];
+            if (argument == "--help" || argument == "-h")
+            {
+                std::cout << kCheckUsage;
+                return kExitOk;
+            }
+            std::string value;
+            bool inlineValue = false;
+            const std::size_t equals = argument.find('=');
+            if (argument.rfind("--", 0) == 0 && equals != std::string::npos)
+            {
+                value = argument.substr(equals + 1);
+                argument = argument.substr(0, equals);
+                inlineValue = true;
+            }
+            if (std::find(known.begin(), known.end(), argument) == known.end())
+                throw UsageError("unknown option '" + argument + "' (try burstar check --help)");
+            if (!inlineValue)
+            {
+                // Take the next word whatever it looks like: a state may start with a minus sign.
+                if (i + 1 >= argc)
+                    throw UsageError("option " + argument + " needs a value");
+                value = argv[++i];
+            }
+            values[argument] = value;
+        }
+        for (const char *required : {"--robot", "--scene", "--state"})
+            if (values.count(required) == 0)
+                throw UsageError(std::string("missing option ") + required + " (try burstar check --help)");
+
+        // Library chatter would mix with the JSON on stdout.
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+
+        const auto robot = loadRobot(values["--robot"], values.count("--srdf") ? values["--srdf"] : "");
+        const Scene scene = loadScene(values["--scene"]);
+        const std::vector<double> q = parseState(values["--state"], *robot);
+
+        auto si = std::make_shared<ompl::base::SpaceInformation>(makeJointStateSpace(*robot));
+        auto checker = std::make_shared<ClearanceValidityChecker>(si, robot, scene);
+        si->setStateValidityChecker(checker);
+        ompl::base::ScopedState<> state(si->getStateSpace());
+        checker->jointMap().fromVector(q.data(), state.get());
+
+        const bool valid = checker->isValid(state.get());
+        ClearanceReport report;
+        checker->computeClearance(state.get(), report);
+
+        JsonWriter json(std::cout, 2);
+        json.beginObject();
+        json.member("valid", valid);
+        json.member("clearance", report.clearance);
+        json.key("links").beginArray();
+        for (std::size_t k = 0; k < robot->linkCount(); ++k)
+        {
+            if (!checker->world().hasGeometry(k))
+                continue;
+            json.beginObject();
+            json.member("name", robot->links()[k].name);
+            json.member("distance", report.linkDistance[k]);
+            json.endObject();
+        }
+        json.endArray();
+        json.key("radii").numbers(report.jointRadii);
+        json.key("joints").beginArray();
+        for (const Joint &joint : robot->joints())
+            json.value(joint.name);
+        json.endArray();
+        json.endObject();
+        return kExitOk;
+    }
+}  // namespace burstar::cli

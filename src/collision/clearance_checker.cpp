@@ -1,0 +1,190 @@
+#include "burstar/collision/clearance_checker.h"
+
+#include <algorithm>
+#include <string>
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/util/Exception.h>
+
+#include "burstar/collision/collision_world.h"
+
+namespace ob = ompl::base;
+
+namespace burstar
+{
+    namespace
+    {
+        // Joint values of the state being checked; per thread so that checking allocates nothing.
+        double *jointBuffer(std::size_t size)
+        {
+            static thread_local std::vector<double> buffer;
+            if (buffer.size() < size)
+                buffer.resize(size);
+            return buffer.data();
+        }
+
+        template <typename T>
+        void resizeIfNeeded(std::vector<T> &values, std::size_t size)
+        {
+            if (values.size() != size)
+                values.resize(size);
+        }
+    }  // namespace
+
+    ClearanceValidityChecker::ClearanceValidityChecker(const ob::SpaceInformationPtr &si,
+                                                       std::shared_ptr<const RobotModel> robot,
+                                                       const Scene &scene)
+      : ClearanceValidityChecker(si, std::move(robot), scene, Options())
+    {
+    }
+
+    ClearanceValidityChecker::ClearanceValidityChecker(const ob::SpaceInformationPtr &si,
+                                                       std::shared_ptr<const RobotModel> robot,
+                                                       const Scene &scene, Options options)
+      : ob::StateValidityChecker(si), robot_(std::move(robot)), map_(si->getStateSpace()), options_(options)
+    {
+        if (!robot_)
+            throw ompl::Exception("ClearanceValidityChecker: no robot model");
+        if (map_.size() != robot_->dof())
+            throw ompl::Exception("ClearanceValidityChecker: the state space has " + std::to_string(map_.size()) +
+                                  " dimensions but robot '" + robot_->name() + "' has " +
+                                  std::to_string(robot_->dof()) + " chain joints");
+        CollisionWorld::Options worldOptions;
+        worldOptions.fclOnly = options_.fclOnly;
+        world_ = std::make_unique<const CollisionWorld>(robot_, scene, worldOptions);
+
+        if (!world_->hasGjkPairs())
+            specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
+        else if (options_.gjkMargin > 0.0)
+        {
+            // A margin larger than GJK's worst over-estimate makes the clearance a lower bound.
+            margin_ = options_.gjkMargin;
+            specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::BOUNDED_APPROXIMATE;
+        }
+        else
+            specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::APPROXIMATE;
+    }
+
+    ClearanceValidityChecker::~ClearanceValidityChecker() = default;
+
+    void ClearanceValidityChecker::resetCounters() const
+    {
+        distanceQueries_.store(0, std::memory_order_relaxed);
+        collisionChecks_.store(0, std::memory_order_relaxed);
+    }
+
+    bool ClearanceValidityChecker::collisionFree(const double *q) const
+    {
+        CollisionScratch &scratch = CollisionWorld::threadScratch();
+        world_->prepare(q, scratch);
+        if (world_->worldContact(scratch))
+            return false;
+        return !options_.checkSelfCollision || !world_->selfContact(scratch);
+    }
+
+    bool ClearanceValidityChecker::isValid(const ob::State *state) const
+    {
+        collisionChecks_.fetch_add(1, std::memory_order_relaxed);
+        if (!si_->satisfiesBounds(state))
+            return false;
+        double *q = jointBuffer(map_.size());
+        map_.toVector(state, q);
+        return collisionFree(q);
+    }
+
+    bool ClearanceValidityChecker::isValid(const ob::State *state, double &dist) const
+    {
+        collisionChecks_.fetch_add(1, std::memory_order_relaxed);
+        distanceQueries_.fetch_add(1, std::memory_order_relaxed);
+        double *q = jointBuffer(map_.size());
+        map_.toVector(state, q);
+        CollisionScratch &scratch = CollisionWorld::threadScratch();
+        world_->prepare(q, scratch);
+        const double distance = world_->worldDistance(scratch).distance;
+        dist = distance - margin_;
+        if (distance <= 0.0 || !si_->satisfiesBounds(state))
+            return false;
+        return !options_.checkSelfCollision || !world_->selfContact(scratch);
+    }
+
+    double ClearanceValidityChecker::clearance(const ob::State *state) const
+    {
+        distanceQueries_.fetch_add(1, std::memory_order_relaxed);
+        double *q = jointBuffer(map_.size());
+        map_.toVector(state, q);
+        CollisionScratch &scratch = CollisionWorld::threadScratch();
+        world_->prepare(q, scratch);
+        return world_->worldDistance(scratch).distance - margin_;
+    }
+
+    bool ClearanceValidityChecker::computeClearance(const ob::State *state, ClearanceReport &report,
+                                                    double stopBelow) const
+    {
+        distanceQueries_.fetch_add(1, std::memory_order_relaxed);
+        double *q = jointBuffer(map_.size());
+        map_.toVector(state, q);
+        const bool free = fillReport(q, report, stopBelow);
+        return free && si_->satisfiesBounds(state);
+    }
+
+    bool ClearanceValidityChecker::isCollisionFree(const double *q) const
+    {
+        collisionChecks_.fetch_add(1, std::memory_order_relaxed);
+        return collisionFree(q);
+    }
+
+    bool ClearanceValidityChecker::computeClearance(const double *q, ClearanceReport &report,
+                                                    double stopBelow) const
+    {
+        distanceQueries_.fetch_add(1, std::memory_order_relaxed);
+        return fillReport(q, report, stopBelow);
+    }
+
+    bool ClearanceValidityChecker::fillReport(const double *q, ClearanceReport &report, double stopBelow) const
+    {
+        const std::size_t dof = robot_->dof();
+        const std::size_t links = robot_->linkCount();
+        resizeIfNeeded(report.jointRadii, dof);
+        resizeIfNeeded(report.linkDistance, links);
+        resizeIfNeeded(report.linkNearestOnRobot, links);
+        resizeIfNeeded(report.linkNearestOnWorld, links);
+        resizeIfNeeded(report.linkRadii, dof * links);
+        const bool checkSelf = options_.checkSelfCollision && world_->selfPairCount() > 0;
+        resizeIfNeeded(report.selfClearance, checkSelf ? dof : 0);
+
+        CollisionScratch &scratch = CollisionWorld::threadScratch();
+        world_->prepare(q, scratch);
+
+        CollisionWorld::DistanceQuery query;
+        query.stopBelow = stopBelow + margin_;
+        query.linkDistance = report.linkDistance.data();
+        query.nearestOnRobot = report.linkNearestOnRobot.data();
+        query.nearestOnWorld = report.linkNearestOnWorld.data();
+        const CollisionWorld::DistanceOutcome outcome = world_->worldDistance(scratch, query);
+        double distance = outcome.distance;
+        // After an early stop the pairs not visited may still touch; validity must not depend on the threshold.
+        if (outcome.stoppedEarly && distance > 0.0 && world_->worldContact(scratch))
+            distance = 0.0;
+        report.clearance = distance - margin_;
+        report.stoppedEarly = outcome.stoppedEarly;
+        if (margin_ > 0.0)
+            for (double &linkDistance : report.linkDistance)
+                linkDistance -= margin_;
+
+        robot_->enclosingRadii(scratch.poses.data(), report.jointRadii.data(), report.linkRadii.data());
+
+        bool selfFree = true;
+        if (checkSelf)
+        {
+            if (outcome.stoppedEarly)
+            {
+                // The caller falls back on plain collision checks; the profile is not needed, only validity.
+                std::fill(report.selfClearance.begin(), report.selfClearance.end(), 0.0);
+                selfFree = !world_->selfContact(scratch);
+            }
+            else
+                selfFree = world_->selfDistance(scratch, report.selfClearance.data()) > 0.0;
+        }
+        return distance > 0.0 && selfFree;
+    }
+}  // namespace burstar
