@@ -34,4 +34,7 @@ namespace burstar::cli
     int runGuarded(const Command &command, int argc, char **argv);
 
     int runCheck(int argc, char **argv);
+    int runPlan(int argc, char **argv);
+    int runBench(int argc, char **argv);
+    int runReport(int argc, char **argv);
 }  // namespace burstar::cli

@@ -121,7 +121,7 @@ namespace burstar
                 const std::int64_t cells = std::min(byClearance, byLimit);
                 if (cells < 1)
                 {
-                    out.push_back({j, sign, false});
+                    out.push_back({j, sign, false, std::min(length, cell)});
                     ++fallbackMoves_;
                     continue;
                 }

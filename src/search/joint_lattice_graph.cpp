@@ -50,6 +50,8 @@ namespace burstar
         terminal_ = needTerminal ? lattice_.addOffGrid(goals.empty() ? start : goals.front().data()) : kNoState;
         goal_ = needTerminal ? terminal_ : targets_.front();
         connection_.clear();
+        primitiveKnown_.clear();
+        prefixEnd_.assign(map_.size(), 0.0);
         edgeChecks_ = 0;
 
         // The authors' lattice: span / round(span / 1 deg) per joint, from the lower limit.
@@ -98,6 +100,38 @@ namespace burstar
         return si_->checkMotion(from_, to_);
     }
 
+    bool JointLatticeGraph::primitiveValid(StateId from, StateId to, const Move &move)
+    {
+        const bool cacheable = (move.steps == 1 || move.steps == -1) && lattice_.dimension() <= 32;
+        const unsigned forward = 2 * move.joint + (move.steps > 0 ? 0 : 1);
+        if (cacheable)
+        {
+            if (primitiveKnown_.size() < lattice_.size())
+                primitiveKnown_.resize(2 * lattice_.size(), 0);
+            const std::uint64_t known = primitiveKnown_[from] >> (2 * forward) & 3u;
+            if (known)
+                return known == 1;
+        }
+
+        const double *a = lattice_.values(from);
+        const double *b = lattice_.values(to);
+        if (move.certifiedPrefix > 0.0)
+        {
+            std::copy(a, a + lattice_.dimension(), prefixEnd_.begin());
+            prefixEnd_[move.joint] += move.steps > 0 ? move.certifiedPrefix : -move.certifiedPrefix;
+            a = prefixEnd_.data();
+        }
+        const bool valid = motionValid(a, b);
+
+        if (cacheable)
+        {
+            const std::uint64_t mark = valid ? 1u : 2u;
+            primitiveKnown_[from] |= mark << (2 * forward);
+            primitiveKnown_[to] |= mark << (2 * (forward ^ 1u));
+        }
+        return valid;
+    }
+
     void JointLatticeGraph::connectToGoals(StateId state, std::vector<Successor> &out)
     {
         if (!options_.goalConnection)
@@ -133,7 +167,6 @@ namespace burstar
         if (options_.goalConnectionFirst)
             connectToGoals(state, out);
         moves_.clear();
-        // The lattice may grow (and move its storage) below, so work on a copy of the state's values.
         const double *q = lattice_.values(state);
         generator_.moves(q, lattice_, moves_);
         for (const Move &move : moves_)
@@ -141,7 +174,7 @@ namespace burstar
             const StateId next = lattice_.neighbour(state, move.joint, move.steps);
             if (next == kNoState)
                 continue;
-            if (!move.certified && !motionValid(lattice_.values(state), lattice_.values(next)))
+            if (!move.certified && !primitiveValid(state, next, move))
                 continue;
             out.push_back({next, edgeCost(state, next)});
         }

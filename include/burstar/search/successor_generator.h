@@ -8,12 +8,14 @@ namespace burstar
     class JointLattice;
 
     /// A lattice move: `steps` cells along one joint. `certified` moves are known to be collision-free along
-    /// the whole edge (a bur spine); others must be edge-checked.
+    /// the whole edge (a bur spine); others must be edge-checked, except for their first `certifiedPrefix`
+    /// radians, which a bur too short for the whole move still covers.
     struct Move
     {
         std::uint32_t joint;
         std::int32_t steps;
         bool certified;
+        double certifiedPrefix{0.0};
     };
 
     /// What makes the bur planner and the fixed-primitive planner differ: the moves out of a lattice state.

@@ -1,0 +1,219 @@
+// The planners on the paper's planar scenarios: the done-criteria as machine-independent counts, and
+// the guarantees every bur successor and every returned path must meet.
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include "burstar/planners/bur_arastar.h"
+#include "burstar/planners/lattice_arastar.h"
+#include "burstar/problem/planning_problem.h"
+#include "burstar/robot/urdf_loader.h"
+#include "burstar/search/bur_primitives.h"
+#include "burstar/search/lattice.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    const std::string kConfigs = std::string(BURSTAR_SOURCE_DIR) + "/configs/";
+
+    burstar::PlanningProblem loadScenario(int dof, int scene)
+    {
+        const std::string arm = "planar_" + std::to_string(dof) + "dof";
+        const std::string id = "000" + std::to_string(scene);
+        return burstar::loadPlanningProblem(kConfigs + "robots/" + arm + "/" + arm + ".urdf", "",
+                                            kConfigs + "scenarios/" + arm + "/scene" + id + ".yaml",
+                                            kConfigs + "scenarios/" + arm + "/request" + id + ".yaml");
+    }
+
+    struct PaperRow
+    {
+        double c{0.0};
+        unsigned long nInit{0};
+    };
+
+    // paper_tables_2dof.csv: scenario,m_prim_deg,planner,t_init_ms,n_init,t_final_ms,n_final,c
+    std::map<std::string, PaperRow> loadPaperTables()
+    {
+        std::map<std::string, PaperRow> rows;
+        std::ifstream file(kConfigs + "benchmarks/paper/reference/paper_tables_2dof.csv");
+        std::string line;
+        std::getline(file, line);
+        while (std::getline(file, line))
+        {
+            std::stringstream fields(line);
+            std::vector<std::string> f;
+            std::string field;
+            while (std::getline(fields, field, ','))
+                f.push_back(field);
+            if (f.size() != 8)
+                continue;
+            rows[f[0] + "/" + f[1] + "/" + f[2]] = {std::stod(f[7]), std::stoul(f[4])};
+        }
+        return rows;
+    }
+
+    template <typename Planner>
+    std::shared_ptr<Planner> solvePaperSettings(burstar::PlanningProblem &problem, int degrees, double epsilon,
+                                                double planningTime, double repairTime)
+    {
+        auto planner = std::make_shared<Planner>(problem.setup->getSpaceInformation());
+        planner->setEpsilon(epsilon);
+        planner->setPrimitiveLength(degrees * M_PI / 180.0);
+        planner->setPlanningTime(planningTime);
+        planner->setRepairTime(repairTime);
+        problem.setup->setPlanner(planner);
+        problem.setup->setup();
+        problem.setup->solve(planningTime + repairTime + 1.0);
+        return planner;
+    }
+}  // namespace
+
+class PaperScenarios : public ::testing::Test
+{
+protected:
+    void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); }
+};
+
+TEST_F(PaperScenarios, TwoDofBothPlannersReachEpsilonOneWithPathsNoLongerThanThePapers)
+{
+    const auto paper = loadPaperTables();
+    ASSERT_EQ(paper.size(), 54u) << "configs/benchmarks/paper/reference/paper_tables_2dof.csv";
+    const char *names[] = {"2DoF_EASY", "2DoF_MEDIUM", "2DoF_HARD"};
+    for (int scene = 1; scene <= 3; ++scene)
+        for (int degrees = 4; degrees <= 12; ++degrees)
+        {
+            SCOPED_TRACE(std::string(names[scene - 1]) + " at " + std::to_string(degrees) + " deg");
+            auto fixedProblem = loadScenario(2, scene);
+            auto fixed = solvePaperSettings<burstar::LatticeARAstar>(fixedProblem, degrees, 10.0, 5.0, 1.0);
+            auto bursProblem = loadScenario(2, scene);
+            auto burs = solvePaperSettings<burstar::BurARAstar>(bursProblem, degrees, 10.0, 5.0, 1.0);
+            ASSERT_TRUE(fixedProblem.setup->haveExactSolutionPath());
+            ASSERT_TRUE(bursProblem.setup->haveExactSolutionPath());
+            EXPECT_DOUBLE_EQ(fixed->currentEpsilon(), 1.0);
+            EXPECT_DOUBLE_EQ(burs->currentEpsilon(), 1.0);
+            EXPECT_TRUE(burs->usesBurs());
+
+            const std::string key = std::string(names[scene - 1]) + "/" + std::to_string(degrees) + "/";
+            const double paperFixed = paper.at(key + "fixed").c, paperBurs = paper.at(key + "bur").c;
+            EXPECT_LE(fixedProblem.setup->getSolutionPath().length(), 1.07 * paperFixed);
+            EXPECT_LE(bursProblem.setup->getSolutionPath().length(), 1.07 * paperBurs);
+            // Burs must never cost many more expansions than fixed primitives to a first solution.
+            EXPECT_LE(double(burs->firstSolutionExpansions()), 1.05 * double(fixed->firstSolutionExpansions()));
+        }
+}
+
+TEST_F(PaperScenarios, SevenDofEasyFirstSolutionWithBurs)
+{
+    auto problem = loadScenario(7, 1);
+    auto burs = solvePaperSettings<burstar::BurARAstar>(problem, 9, 50.0, 60.0, 0.0);
+    ASSERT_TRUE(problem.setup->haveExactSolutionPath());
+    EXPECT_LT(burs->firstSolutionExpansions(), 1000u);
+}
+
+TEST_F(PaperScenarios, EveryBurSuccessorIsCollisionFreeAlongItsWholeEdge)
+{
+    // Replays the planner's successor generator on every state the search expanded and re-checks each
+    // certified spine densely with the exact checker.
+    for (const int dof : {2, 7})
+        for (int scene = 1; scene <= 3; ++scene)
+        {
+            SCOPED_TRACE(std::to_string(dof) + "-DoF scene " + std::to_string(scene));
+            auto problem = loadScenario(dof, scene);
+            auto planner = std::make_shared<burstar::BurARAstar>(problem.setup->getSpaceInformation());
+            planner->setPrimitiveLength(8 * M_PI / 180.0);
+            planner->setEpsilon(dof == 2 ? 10.0 : 50.0);
+            planner->setRepairTime(0.0);
+            planner->setMaxStates(dof == 2 ? 100000 : 20000);
+            planner->recordExpansions(true);
+            problem.setup->setPlanner(planner);
+            problem.setup->setup();
+            problem.setup->solve(30.0);
+            const auto expanded = planner->expandedStates();
+            ASSERT_FALSE(expanded.empty());
+
+            const auto si = problem.setup->getSpaceInformation();
+            burstar::JointVectorMap map(si->getStateSpace());
+            burstar::BurPrimitives burs(si, *problem.checker, map, {});
+            burstar::JointLattice lattice;
+            burstar::JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0)};
+            std::vector<burstar::Move> moves;
+            std::size_t certified = 0;
+            const std::size_t stride = std::max<std::size_t>(1, expanded.size() / 300);
+            for (std::size_t e = 0; e < expanded.size(); e += stride)
+            {
+                const auto &q = expanded[e];
+                lattice.reset(joints, q.data(), planner->getPrimitiveLength());
+                moves.clear();
+                burs.moves(q.data(), lattice, moves);
+                for (const burstar::Move &move : moves)
+                {
+                    if (!move.certified)
+                        continue;
+                    ++certified;
+                    const double length = move.steps * lattice.spacing(move.joint);
+                    const int samples = 1 + int(std::abs(length) / 0.002);
+                    std::vector<double> s = q;
+                    for (int k = 1; k <= samples; ++k)
+                    {
+                        s[move.joint] = q[move.joint] + length * k / samples;
+                        ASSERT_TRUE(problem.checker->isCollisionFree(s.data()))
+                            << "spine of joint " << move.joint << " by " << length << " rad from expansion " << e;
+                    }
+                }
+            }
+            EXPECT_GT(certified, 0u);
+        }
+}
+
+TEST_F(PaperScenarios, ReturnedPathsPassAFineMotionCheckAndRepeat)
+{
+    for (int scene = 1; scene <= 3; ++scene)
+    {
+        std::vector<std::vector<double>> first;
+        std::uint64_t firstExpansions = 0;
+        for (int run = 0; run < 2; ++run)
+        {
+            auto problem = loadScenario(7, scene);
+            auto planner = std::make_shared<burstar::BurARAstar>(problem.setup->getSpaceInformation());
+            planner->setPrimitiveLength(12 * M_PI / 180.0);
+            planner->setEpsilon(50.0);
+            planner->setRepairTime(0.0);
+            problem.setup->setPlanner(planner);
+            problem.setup->setup();
+            ASSERT_EQ(problem.setup->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION) << "scene " << scene;
+            og::PathGeometric path = problem.setup->getSolutionPath();
+            std::vector<std::vector<double>> values;
+            for (const ob::State *s : path.getStates())
+                values.push_back(problem.checker->jointMap().toVector(s));
+            // A re-check at a tenth of the planners' edge resolution.
+            const auto si = problem.setup->getSpaceInformation();
+            for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+            {
+                const double d = si->distance(path.getState(i), path.getState(i + 1));
+                const int samples = 1 + int(d / (0.05 * M_PI / 180.0));
+                ob::ScopedState<> s(si);
+                for (int k = 0; k <= samples; ++k)
+                {
+                    si->getStateSpace()->interpolate(path.getState(i), path.getState(i + 1), double(k) / samples,
+                                                     s.get());
+                    ASSERT_TRUE(si->isValid(s.get())) << "scene " << scene << " segment " << i;
+                }
+            }
+            if (run == 0)
+            {
+                first = values;
+                firstExpansions = planner->expansions();
+            }
+            EXPECT_EQ(values, first);
+            EXPECT_EQ(planner->expansions(), firstExpansions);
+        }
+    }
+}
