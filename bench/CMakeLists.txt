@@ -1,7 +1,18 @@
-find_package(benchmark REQUIRED)
-file(GLOB BURSTAR_MICRO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro/*.cpp)
-if(BURSTAR_MICRO_SOURCES)
-  add_executable(burstar_micro ${BURSTAR_MICRO_SOURCES})
-  target_link_libraries(burstar_micro PRIVATE burstar benchmark::benchmark)
-  target_compile_definitions(burstar_micro PRIVATE BURSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# burstar bench: the .cfg reader and the runner behind the `burstar bench` command (linked into burstar_cli).
+# Always built, since the CLI needs it; BURSTAR_BUILD_BENCH only switches the micro-benchmarks below.
+add_library(burstar_bench STATIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_config.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_runner.cpp)
+target_include_directories(burstar_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(burstar_bench PUBLIC burstar Boost::filesystem Boost::system)
+target_compile_options(burstar_bench PRIVATE -Wall -Wextra)
+
+if(BURSTAR_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB BURSTAR_MICRO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro/*.cpp)
+  if(BURSTAR_MICRO_SOURCES)
+    add_executable(burstar_micro ${BURSTAR_MICRO_SOURCES})
+    target_link_libraries(burstar_micro PRIVATE burstar benchmark::benchmark)
+    target_compile_definitions(burstar_micro PRIVATE BURSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
 endif()

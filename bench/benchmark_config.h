@@ -1,0 +1,62 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace burstar::bench
+{
+    /// One "planner.X.param = value" line, kept with its origin so that a value the planner rejects can be
+    /// reported against the line that gave it.
+    struct PlannerParameter
+    {
+        std::string name;   ///< the planner parameter ("primitive_length")
+        std::string value;
+        std::string key;    ///< "planner.burarastar.primitive_length"
+        int line{0};
+    };
+
+    /// One planner instance of the [planner] section.
+    struct PlannerInstance
+    {
+        std::string type;   ///< canonical planner name as the registry spells it ("BurARAstar")
+        std::string name;   ///< from "X.name = ..."; empty keeps the planner's own name
+        std::string key;    ///< the key that created the instance, for messages
+        int line{0};
+        std::vector<PlannerParameter> parameters;  ///< in file order
+    };
+
+    /// A benchmark .cfg file in OMPL.app's INI layout (see docs/benchmark.md for every key).
+    struct BenchmarkConfig
+    {
+        std::string file;   ///< the path the config was read from, as given
+
+        // [problem]
+        std::string name;   ///< experiment (scenario) name; defaults to the file's stem
+        std::string robot;  ///< absolute or relative to the working directory (resolved against the cfg)
+        std::string srdf;   ///< empty when none
+        std::string scene;
+        std::string request;
+        double edgeResolution;     ///< joint-space distance between checked states of a motion [rad]
+        std::optional<unsigned> dof;  ///< when given, the robot must have exactly this many joints
+
+        // [benchmark]
+        double timeLimit{5.0};       ///< seconds per run
+        double memoryLimit{4096.0};  ///< MB per run, on top of the RSS at the run's start
+        unsigned runCount{100};
+        double updateInterval{0.05};  ///< seconds between progress samples
+        bool simplify{true};
+
+        // [planner]
+        std::vector<PlannerInstance> planners;
+
+        BenchmarkConfig();
+    };
+
+    /// Reads and checks a config file. Every unknown section, key or planner, every malformed value and every
+    /// missing required key is an InputError naming the file (with its line) and "section.key".
+    BenchmarkConfig loadBenchmarkConfig(const std::string &path);
+
+    /// The same on the file's text; relative paths are resolved against the directory of path.
+    BenchmarkConfig parseBenchmarkConfig(const std::string &text, const std::string &path);
+}  // namespace burstar::bench
