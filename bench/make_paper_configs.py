@@ -77,6 +77,9 @@ def config_text(dof, difficulty, number, length, runs, planning_time, repair_tim
             "%s.planning_time = %g" % (planner, planning_time),
             "%s.repair_time = %g" % (planner, repair_time),
             "%s.primitive_length = %r  # %d deg" % (planner, radians, length),
+            # The paper compares burs with fixed primitives under its joint-distance heuristic; burstar's
+            # default experience heuristic is measured in configs/benchmarks/beyond/.
+            "%s.heuristic = joint" % planner,
         ]
         if planner == "burarastar":
             lines.append("%s.d_crit = %g" % (planner, D_CRIT))

@@ -125,7 +125,7 @@ TEST_F(GenericPlanners, LatticeOptimumEqualsIndependentDijkstra)
     {
         auto p = makeProblem<DiscChecker>(start, goal);
         auto planner = makePlanner<burstar::LatticeARAstar>(
-            p, {{"epsilon", "1"}, {"primitive_length", std::to_string(delta)}});
+            p, {{"epsilon", "1"}, {"heuristic", "joint"}, {"primitive_length", std::to_string(delta)}});
         const auto status = planner->solve(ob::timedPlannerTerminationCondition(30.0));
         ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
         EXPECT_NEAR(solutionLength(p), dijkstraCost(p, start, goal, delta), 1e-9) << "delta " << delta;
@@ -133,11 +133,35 @@ TEST_F(GenericPlanners, LatticeOptimumEqualsIndependentDijkstra)
     }
 }
 
+TEST_F(GenericPlanners, ExperienceHeuristicEndsNoWorseThanTheLatticeOptimum)
+{
+    // The default heuristic follows a guide path to a first solution, then repairs on the joint distance down
+    // to epsilon 1; the guide's states join the lattice, so the result can only be shorter.
+    const std::vector<double> start{-0.8, -0.8}, goal{0.83, 0.71};
+    for (const char *name : {"BurARAstar", "LatticeARAstar"})
+    {
+        auto p = makeProblem<DiscClearanceChecker>(start, goal);
+        ob::PlannerPtr planner;
+        if (std::string(name) == "BurARAstar")
+            planner = makePlanner<burstar::BurARAstar>(p, {{"epsilon", "10"}, {"primitive_length", "0.1"}});
+        else
+            planner = makePlanner<burstar::LatticeARAstar>(p, {{"epsilon", "10"}, {"primitive_length", "0.1"}});
+        ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(30.0)), ob::PlannerStatus::EXACT_SOLUTION);
+        const auto *arastar = dynamic_cast<burstar::ARAStarPlanner *>(planner.get());
+        EXPECT_EQ(arastar->getHeuristic(), "experience");
+        EXPECT_DOUBLE_EQ(arastar->currentEpsilon(), 1.0);
+        EXPECT_TRUE(p.pdef->hasOptimizedSolution());
+        EXPECT_LE(solutionLength(p), dijkstraCost(p, start, goal, 0.1) + 1e-9) << name;
+        EXPECT_TRUE(p.pdef->getSolutionPath()->as<og::PathGeometric>()->check());
+    }
+}
+
 TEST_F(GenericPlanners, AnytimeSearchEndsAtTheLatticeOptimum)
 {
     const std::vector<double> start{-0.8, -0.8}, goal{0.83, 0.71};
     auto p = makeProblem<DiscChecker>(start, goal);
-    auto planner = makePlanner<burstar::LatticeARAstar>(p, {{"epsilon", "10"}, {"primitive_length", "0.1"}});
+    auto planner = makePlanner<burstar::LatticeARAstar>(
+        p, {{"epsilon", "10"}, {"heuristic", "joint"}, {"primitive_length", "0.1"}});
     ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(30.0)), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_DOUBLE_EQ(planner->currentEpsilon(), 1.0);
     EXPECT_NEAR(solutionLength(p), dijkstraCost(p, start, goal, 0.1), 1e-9);
@@ -178,10 +202,11 @@ TEST_F(GenericPlanners, BurNeedsFewerExpansionsThanFixedPrimitivesInOpenSpace)
     const std::vector<double> start{-0.9, -0.9}, goal{0.9, 0.9};
     const std::vector<Disc> sparse = {{0.0, 0.0, 0.3}};
     auto fixed = makeProblem<DiscClearanceChecker>(start, goal, sparse);
-    auto lattice = makePlanner<burstar::LatticeARAstar>(fixed, {{"epsilon", "1"}, {"primitive_length", "0.02"}});
+    auto lattice = makePlanner<burstar::LatticeARAstar>(
+        fixed, {{"epsilon", "1"}, {"heuristic", "joint"}, {"primitive_length", "0.02"}});
     auto bursProblem = makeProblem<DiscClearanceChecker>(start, goal, sparse);
-    auto burs = makePlanner<burstar::BurARAstar>(bursProblem, {{"epsilon", "1"}, {"primitive_length", "0.02"},
-                                                              {"repair_time", "0"}});
+    auto burs = makePlanner<burstar::BurARAstar>(
+        bursProblem, {{"epsilon", "1"}, {"heuristic", "joint"}, {"primitive_length", "0.02"}, {"repair_time", "0"}});
     ASSERT_TRUE(lattice->solve(ob::timedPlannerTerminationCondition(30.0)));
     ASSERT_TRUE(burs->solve(ob::timedPlannerTerminationCondition(30.0)));
     EXPECT_LT(burs->firstSolutionExpansions() * 5, lattice->firstSolutionExpansions());
@@ -246,7 +271,7 @@ TEST_F(GenericPlanners, InvalidStartInvalidGoalUnreachableGoal)
         for (int k = 0; k < 24; ++k)
             ring.push_back({0.5 + 0.25 * std::cos(k * M_PI / 12), 0.5 + 0.25 * std::sin(k * M_PI / 12), 0.06});
         auto p = makeProblem<DiscClearanceChecker>({-0.8, -0.8}, {0.5, 0.5}, ring);
-        auto planner = makePlanner<burstar::LatticeARAstar>(p, {{"primitive_length", "0.1"}});
+        auto planner = makePlanner<burstar::LatticeARAstar>(p, {{"primitive_length", "0.1"}, {"guide_time", "0.2"}});
         const auto status = planner->solve(5.0);
         EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
         EXPECT_TRUE(planner->searchExhausted());

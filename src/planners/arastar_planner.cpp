@@ -10,6 +10,8 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 
+#include "strict_params.h"
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -56,12 +58,23 @@ namespace burstar
                              &ARAStarPlanner::getPlanningTime, "0.1:0.1:600.");
         declareParam<double>("repair_time", this, &ARAStarPlanner::setRepairTime, &ARAStarPlanner::getRepairTime,
                              "0.:0.1:600.");
-        declareParam<bool>("goal_connection", this, &ARAStarPlanner::setGoalConnection,
-                           &ARAStarPlanner::getGoalConnection, "0,1");
-        declareParam<unsigned int>("goal_samples", this, &ARAStarPlanner::setGoalSamples,
-                                   &ARAStarPlanner::getGoalSamples, "1:1:100");
-        declareParam<unsigned long>("max_states", this, &ARAStarPlanner::setMaxStates,
-                                    &ARAStarPlanner::getMaxStates);
+        planner_params::declareTrueFalse(
+            *this, "goal_connection", [this](bool enabled) { setGoalConnection(enabled); },
+            [this] { return getGoalConnection(); });
+        planner_params::declareWholeNumber<unsigned int>(
+            *this, "goal_samples", [this](unsigned int count) { setGoalSamples(count); },
+            [this] { return getGoalSamples(); }, 1u, "1:1:100");
+        declareParam<std::string>("heuristic", this, &ARAStarPlanner::setHeuristic, &ARAStarPlanner::getHeuristic,
+                                  "joint,experience");
+        declareParam<double>("experience_weight", this, &ARAStarPlanner::setExperienceWeight,
+                             &ARAStarPlanner::getExperienceWeight, "1.:0.5:10.");
+        declareParam<double>("guide_time", this, &ARAStarPlanner::setGuideTime, &ARAStarPlanner::getGuideTime,
+                             "0.1:0.1:10.");
+        planner_params::declareWholeNumber<unsigned int>(
+            *this, "seed", [this](unsigned int seed) { setSeed(seed); }, [this] { return getSeed(); }, 0u);
+        planner_params::declareWholeNumber<unsigned long>(
+            *this, "max_states", [this](unsigned long count) { setMaxStates(count); },
+            [this] { return getMaxStates(); }, 0ul);
 
         addPlannerProgressProperty("best cost REAL", [this] { return toString(bestCost_.load()); });
         addPlannerProgressProperty("epsilon REAL", [this] { return toString(epsilon_.load()); });
@@ -84,6 +97,7 @@ namespace burstar
     {
         search_.reset();
         heuristic_.reset();
+        repairHeuristic_.reset();
         graph_.reset();
         generator_.reset();
     }
@@ -133,6 +147,28 @@ namespace burstar
         goalSamples_ = count;
     }
 
+    void ARAStarPlanner::setHeuristic(const std::string &name)
+    {
+        if (name != "joint" && name != "experience")
+            throw ompl::Exception(getName() + ": heuristic: expected 'joint' or 'experience', got '" + name + "'");
+        useExperience_ = name == "experience";
+    }
+
+    void ARAStarPlanner::setExperienceWeight(double weight)
+    {
+        if (!(weight >= 1.0) || !std::isfinite(weight))
+            throw ompl::Exception(getName() + ": experience_weight: expected a finite number >= 1, got " +
+                                  toString(weight));
+        experienceWeight_ = weight;
+    }
+
+    void ARAStarPlanner::setGuideTime(double seconds)
+    {
+        if (!(seconds > 0.0))
+            throw ompl::Exception(getName() + ": guide_time: expected seconds > 0, got " + toString(seconds));
+        guideTimeLimit_ = seconds;
+    }
+
     void ARAStarPlanner::setPreset(const std::string &preset)
     {
         if (preset != "default" && preset != "paper")
@@ -143,6 +179,8 @@ namespace burstar
         searchOptions_.truncateInflatedHeuristic = paper;
         graphOptions_.edgeCost = paper ? EdgeCost::AuthorsL1 : EdgeCost::Euclidean;
         heuristicScale_ = paper ? 1000.0 : 1.0;
+        if (paper)
+            useExperience_ = false;
         truncateHeuristic_ = paper;
         applyPreset(paper);
     }
@@ -206,13 +244,19 @@ namespace burstar
         }
         std::vector<std::vector<double>> targets;
         const unsigned int wanted = goal->hasType(ob::GOAL_STATE) ? 1u : goalSamples_;
-        while (targets.size() < wanted)
+        // Only the first target of a region is worth waiting for. Once a region has run out of samples (GoalStates
+        // with fewer valid states than goal_samples), waiting for more would hold the search until ptc; further
+        // targets are therefore taken without waiting, a bounded number of tries, each of which may hit an
+        // invalid sample. An exact goal state is either valid or not: it is never waited for.
+        const unsigned int tries = 4 * wanted;
+        for (unsigned int attempt = 0; targets.size() < wanted && attempt < tries; ++attempt)
         {
-            // An exact goal state is either valid or not: waiting for more samples would only burn time.
-            const ob::State *g = goal->hasType(ob::GOAL_STATE) ? pis_.nextGoal() : pis_.nextGoal(ptc);
-            if (!g)
+            const bool wait = targets.empty() && !goal->hasType(ob::GOAL_STATE);
+            const ob::State *g = wait ? pis_.nextGoal(ptc) : pis_.nextGoal();
+            if (g)
+                targets.push_back(map_->toVector(g));
+            else if (targets.empty())
                 break;
-            targets.push_back(map_->toVector(g));
         }
         if (targets.empty())
         {
@@ -236,9 +280,35 @@ namespace burstar
         // Made here rather than in setup() so that parameters changed between solves take effect.
         generator_ = makeSuccessorGenerator();
         graph_ = std::make_unique<JointLatticeGraph>(si_, *map_, *generator_);
-        heuristic_ = std::make_unique<JointDistanceHeuristic>(*graph_, heuristicScale_, truncateHeuristic_);
-        search_ = std::make_unique<ARAStar>(*graph_, *heuristic_);
         graph_->reset(startValues.data(), targets, graphOptions_, std::move(inRegion));
+        heuristic_.reset();
+        guideTime_ = 0.0;
+        guideWaypoints_ = 0;
+        experienceActive_ = false;
+        if (useExperience_)
+        {
+            const auto started = std::chrono::steady_clock::now();
+            const double limit = std::min(planningTime_, guideTimeLimit_);
+            const auto stop = [&] { return ptc() || secondsSince(started) >= limit; };
+            const auto guide = findGuidePath(si_, *map_, startValues, targets.front(), seed_, stop);
+            guideTime_ = secondsSince(started);
+            if (guide.empty())
+                OMPL_WARN("%s: no guide path found in %.3f s: using the joint-distance heuristic",
+                          getName().c_str(), guideTime_);
+            else
+            {
+                const auto dense = densifyPath(*graph_, guide, graphOptions_.resolution);
+                graph_->setGuide(dense, 2.0 * graphOptions_.resolution);
+                auto experience = std::make_unique<ExperienceHeuristic>(*graph_, dense, experienceWeight_);
+                guideWaypoints_ = experience->waypoints();
+                experienceActive_ = true;
+                heuristic_ = std::move(experience);
+            }
+        }
+        repairHeuristic_ = std::make_unique<JointDistanceHeuristic>(*graph_, heuristicScale_, truncateHeuristic_);
+        if (!heuristic_)
+            heuristic_ = std::make_unique<JointDistanceHeuristic>(*graph_, heuristicScale_, truncateHeuristic_);
+        search_ = std::make_unique<ARAStar>(*graph_, *heuristic_);
         search_->recordExpansions(recordExpansions_);
         search_->reset(searchOptions_);
         searchStarted_ = true;
@@ -270,7 +340,7 @@ namespace burstar
         si_->freeState(state);
 
         const ob::Cost cost = path->cost(opt_);
-        const bool optimal = search_->finished();
+        const bool optimal = search_->finished() && !experienceActive_;
         if (!(cost.value() < publishedCost_) && !optimal)
             return;
         publishedCost_ = std::min(publishedCost_, cost.value());
@@ -330,6 +400,19 @@ namespace burstar
                     firstSolutionExpansions_ = search_->expansions();
                 }
                 publishSolution();
+                if (experienceActive_)
+                {
+                    // The experience heuristic found the first path fast but is not admissible: the repair
+                    // iterations, down to eps = 1, run on the joint-distance heuristic.
+                    experienceActive_ = false;
+                    search_->replaceHeuristic(*repairHeuristic_);
+                    if (repairTime_ == 0.0)
+                        break;
+                    search_->nextIteration();
+                    if (stop())
+                        break;
+                    continue;
+                }
                 if (search_->finished() || repairTime_ == 0.0 || opt_->isSatisfied(ob::Cost(publishedCost_)))
                     break;
                 search_->nextIteration();
@@ -365,6 +448,7 @@ namespace burstar
         data.properties["final expansions INTEGER"] = std::to_string(expansions_.load());
         data.properties["final epsilon REAL"] = toString(epsilon_.load());
         data.properties["lattice states INTEGER"] = std::to_string(latticeStates_);
+        data.properties["guide path time REAL"] = toString(guideTime_);
         data.properties["search exhausted BOOLEAN"] = exhausted_ ? "1" : "0";
         data.properties["memory limit reached BOOLEAN"] = memoryLimitHit_ ? "1" : "0";
     }

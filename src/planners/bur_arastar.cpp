@@ -4,17 +4,23 @@
 
 #include <ompl/util/Exception.h>
 
+#include "strict_params.h"
+
 namespace burstar
 {
     BurARAstar::BurARAstar(const ompl::base::SpaceInformationPtr &si) : ARAStarPlanner(si, "BurARAstar")
     {
         declareParam<double>("d_crit", this, &BurARAstar::setCriticalDistance, &BurARAstar::getCriticalDistance,
                              "0.:0.005:0.2");
-        declareParam<int>("spine_iterations", this, &BurARAstar::setSpineIterations,
-                          &BurARAstar::getSpineIterations, "0:1:10");
-        declareParam<bool>("link_profile", this, &BurARAstar::setLinkProfile, &BurARAstar::getLinkProfile, "0,1");
-        declareParam<bool>("intermediate_nodes", this, &BurARAstar::setIntermediateNodes,
-                           &BurARAstar::getIntermediateNodes, "0,1");
+        planner_params::declareWholeNumber<int>(
+            *this, "spine_iterations", [this](int iterations) { setSpineIterations(iterations); },
+            [this] { return getSpineIterations(); }, 0, "0:1:10");
+        planner_params::declareTrueFalse(
+            *this, "link_profile", [this](bool enabled) { setLinkProfile(enabled); },
+            [this] { return getLinkProfile(); });
+        planner_params::declareTrueFalse(
+            *this, "intermediate_nodes", [this](bool enabled) { setIntermediateNodes(enabled); },
+            [this] { return getIntermediateNodes(); });
         declareParam<double>("clearance_offset", this, &BurARAstar::setClearanceOffset,
                              &BurARAstar::getClearanceOffset, "0.:0.005:0.1");
     }

@@ -5,7 +5,7 @@
 
 namespace burstar
 {
-    ARAStar::ARAStar(SearchGraph &graph, Heuristic &heuristic) : graph_(graph), heuristic_(heuristic)
+    ARAStar::ARAStar(SearchGraph &graph, Heuristic &heuristic) : graph_(graph), heuristic_(&heuristic)
     {
     }
 
@@ -38,7 +38,7 @@ namespace burstar
     {
         Node &n = node(id);
         if (n.h < 0.0)
-            n.h = heuristic_.costToGo(id);
+            n.h = heuristic_->costToGo(id);
         return n.h;
     }
 
@@ -194,6 +194,14 @@ namespace burstar
                     heapPush(succ.state);
             }
         }
+    }
+
+    void ARAStar::replaceHeuristic(Heuristic &heuristic)
+    {
+        heuristic_ = &heuristic;
+        finished_ = false;
+        for (Node &n : nodes_)
+            n.h = -1.0;
     }
 
     void ARAStar::nextIteration()

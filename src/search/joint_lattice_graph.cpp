@@ -50,6 +50,8 @@ namespace burstar
         terminal_ = needTerminal ? lattice_.addOffGrid(goals.empty() ? start : goals.front().data()) : kNoState;
         goal_ = needTerminal ? terminal_ : targets_.front();
         connection_.clear();
+        firstGuide_ = kNoState;
+        guideCount_ = 0;
         primitiveKnown_.clear();
         prefixEnd_.assign(map_.size(), 0.0);
         edgeChecks_ = 0;
@@ -61,6 +63,50 @@ namespace burstar
             const double span = map_.upper()[j] - map_.lower()[j];
             degreeSpacing_[j] = span / std::max(1.0, std::round(span / kDegree));
         }
+    }
+
+    void JointLatticeGraph::setGuide(const std::vector<std::vector<double>> &path, double snapRadius)
+    {
+        snapRadius_ = snapRadius;
+        guideCount_ = path.size() > 2 ? path.size() - 2 : 0;
+        firstGuide_ = StateId(lattice_.size());
+        for (std::size_t i = 1; i + 1 < path.size(); ++i)
+            lattice_.addOffGrid(path[i].data());
+    }
+
+    void JointLatticeGraph::followGuide(StateId state, std::vector<Successor> &out)
+    {
+        if (guideCount_ == 0 && firstGuide_ == kNoState)
+            return;
+        const StateId goal = targets_.front();
+        if (state == 0)
+        {
+            const StateId next = guideCount_ ? firstGuide_ : goal;
+            out.push_back({next, edgeCost(state, next)});
+        }
+        else if (isGuide(state))
+        {
+            const StateId next = state + 1 - firstGuide_ < guideCount_ ? state + 1 : goal;
+            out.push_back({next, edgeCost(state, next)});
+            return;
+        }
+        if (!lattice_.onGrid(state) || guideCount_ == 0)
+            return;
+        // Rejoin the guide at the nearest waypoint within reach, if the motion there is free.
+        const double *q = lattice_.values(state);
+        StateId nearest = kNoState;
+        double best = snapRadius_;
+        for (std::size_t i = 0; i < guideCount_; ++i)
+        {
+            const double d = distance(q, lattice_.values(firstGuide_ + StateId(i)));
+            if (d < best)
+            {
+                best = d;
+                nearest = firstGuide_ + StateId(i);
+            }
+        }
+        if (nearest != kNoState && motionValid(q, lattice_.values(nearest)))
+            out.push_back({nearest, edgeCost(state, nearest)});
     }
 
     double JointLatticeGraph::distance(const double *a, const double *b) const
@@ -161,8 +207,13 @@ namespace burstar
             if (isTarget)
                 return;
         }
+        followGuide(state, out);
         if (!lattice_.onGrid(state))
+        {
+            if (isGuide(state))
+                connectToGoals(state, out);
             return;
+        }
 
         if (options_.goalConnectionFirst)
             connectToGoals(state, out);

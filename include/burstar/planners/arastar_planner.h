@@ -10,6 +10,7 @@
 
 #include "burstar/problem/joint_vector.h"
 #include "burstar/search/arastar.h"
+#include "burstar/search/experience.h"
 #include "burstar/search/joint_lattice_graph.h"
 
 namespace burstar
@@ -49,6 +50,17 @@ namespace burstar
         unsigned int getGoalSamples() const { return goalSamples_; }
         void setMaxStates(unsigned long count) { maxStates_ = count; }
         unsigned long getMaxStates() const { return maxStates_; }
+        /// "joint": Euclidean joint distance to the goal (the paper's). "experience": first find a guide path
+        /// with a quick bidirectional tree, then use it as an experience graph (ExperienceHeuristic).
+        void setHeuristic(const std::string &name);
+        std::string getHeuristic() const { return useExperience_ ? "experience" : "joint"; }
+        void setExperienceWeight(double weight);
+        double getExperienceWeight() const { return experienceWeight_; }
+        /// Seconds the guide path may take before the search goes on with the joint-distance heuristic.
+        void setGuideTime(double seconds);
+        double getGuideTime() const { return guideTimeLimit_; }
+        void setSeed(unsigned int seed) { seed_ = seed; }
+        unsigned int getSeed() const { return seed_; }
         /// "paper" follows the authors' implementation where it changes counts (docs/algorithm.md lists every
         /// difference); "default" is burstar's exact-geometry behaviour. Setting a preset resets the parameters
         /// it covers, so set it first.
@@ -99,11 +111,21 @@ namespace burstar
         unsigned long maxStates_{50'000'000};
         std::string preset_{"default"};
         bool recordExpansions_{false};
+        bool useExperience_{true};
+        double experienceWeight_{5.0};
+        unsigned int seed_{1};
+        double guideTimeLimit_{2.0};
+        double guideTime_{0.0};
+        std::size_t guideWaypoints_{0};
+        bool experienceActive_{false};  ///< the current iteration runs on the experience heuristic
 
         std::unique_ptr<JointVectorMap> map_;
         std::unique_ptr<SuccessorGenerator> generator_;
         std::unique_ptr<JointLatticeGraph> graph_;
-        std::unique_ptr<JointDistanceHeuristic> heuristic_;
+        std::unique_ptr<Heuristic> heuristic_;
+        /// With the experience heuristic, the admissible joint-distance heuristic that takes over once the first
+        /// solution is found, so that the repair iterations converge to the lattice optimum.
+        std::unique_ptr<JointDistanceHeuristic> repairHeuristic_;
         std::unique_ptr<ARAStar> search_;
         ompl::base::OptimizationObjectivePtr opt_;
         bool searchStarted_{false};

@@ -51,6 +51,10 @@ namespace burstar
         /// stop is polled once before every expansion.
         Outcome search(const std::function<bool()> &stop);
 
+        /// Uses another heuristic from the next iteration on (call before nextIteration()); the g-values found so
+        /// far stay, as they are costs of real paths.
+        void replaceHeuristic(Heuristic &heuristic);
+
         /// Lowers eps by one step (not below the final value) and prepares the next iteration.
         void nextIteration();
 
@@ -101,7 +105,7 @@ namespace burstar
         void heapRebuild();
 
         SearchGraph &graph_;
-        Heuristic &heuristic_;
+        Heuristic *heuristic_;
         Options options_;
         double epsilon_{1.0};
         bool finished_{false};

@@ -53,6 +53,12 @@ namespace burstar
         void reset(const double *start, const std::vector<std::vector<double>> &goals, const Options &options,
                    std::function<bool(const double *)> inGoalRegion = {});
 
+        /// Adds a known collision-free path from the start to the first goal target (an experience, Phillips et
+        /// al. 2012): its waypoints become states joined in order, and every grid state within snapRadius of a
+        /// waypoint may connect to it by a checked motion, so the search can follow the path, leave it and
+        /// rejoin it. path.front() must be the start and path.back() the first goal target.
+        void setGuide(const std::vector<std::vector<double>> &path, double snapRadius);
+
         StateId startState() const override { return 0; }
         StateId goalState() const override { return goal_; }
         std::size_t stateCount() const override { return lattice_.size(); }
@@ -72,6 +78,8 @@ namespace burstar
         bool motionValid(const double *from, const double *to);
         bool primitiveValid(StateId from, StateId to, const Move &move);
         void connectToGoals(StateId state, std::vector<Successor> &out);
+        void followGuide(StateId state, std::vector<Successor> &out);
+        bool isGuide(StateId state) const { return state >= firstGuide_ && state - firstGuide_ < guideCount_; }
 
         ompl::base::SpaceInformationPtr si_;
         const JointVectorMap &map_;
@@ -79,6 +87,9 @@ namespace burstar
         Options options_;
         JointLattice lattice_;
         std::vector<StateId> targets_;
+        StateId firstGuide_{kNoState};  ///< guide waypoints are the states firstGuide_ .. firstGuide_ + count - 1
+        std::size_t guideCount_{0};
+        double snapRadius_{0.0};
         StateId terminal_{kNoState};
         StateId goal_{kNoState};
         std::function<bool(const double *)> inGoalRegion_;

@@ -1,0 +1,50 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <ompl/base/SpaceInformation.h>
+
+#include "burstar/problem/joint_vector.h"
+#include "burstar/search/joint_lattice_graph.h"
+
+namespace burstar
+{
+    /// A collision-free joint-space path from start to goal found quickly by a bidirectional random tree
+    /// (RRT-Connect style, every extension checked by the space information's motion validator) and shortened
+    /// by shortcuts. Deterministic for a given seed. Empty when none was found before stop() said stop or
+    /// maxExtensions ran out.
+    std::vector<std::vector<double>> findGuidePath(const ompl::base::SpaceInformationPtr &si,
+                                                   const JointVectorMap &map, const std::vector<double> &start,
+                                                   const std::vector<double> &goal, std::uint32_t seed,
+                                                   const std::function<bool()> &stop,
+                                                   std::size_t maxExtensions = 200000);
+
+    /// The path with waypoints added so that consecutive ones are at most spacing apart (the shorter way round
+    /// on wrapping joints).
+    std::vector<std::vector<double>> densifyPath(const JointLatticeGraph &graph,
+                                                 const std::vector<std::vector<double>> &path, double spacing);
+
+    /// The experience-graph heuristic of Phillips et al. (RSS 2012) with one prior path as the experience:
+    /// h(q) = min over path waypoints w_i of (weight * |q - w_i| + length of the path from w_i to the goal).
+    /// It pulls the search along a corridor known to be free, and may leave it where the lattice finds a
+    /// shorter way. Not admissible: ARA*'s suboptimality bound then holds relative to this heuristic only.
+    class ExperienceHeuristic : public Heuristic
+    {
+    public:
+        /// path runs from start to goal (see densifyPath).
+        ExperienceHeuristic(const JointLatticeGraph &graph, const std::vector<std::vector<double>> &path,
+                            double weight);
+        double costToGo(StateId state) override;
+
+        std::size_t waypoints() const { return remaining_.size(); }
+
+    private:
+        const JointLatticeGraph &graph_;
+        double weight_;
+        std::size_t dimension_;
+        std::vector<double> waypoints_;  ///< flat, dimension_ per waypoint
+        std::vector<double> remaining_;  ///< path length from each waypoint to the goal
+    };
+}  // namespace burstar
