@@ -51,8 +51,17 @@ void *operator new(std::size_t size)
         return memory;
     throw std::bad_alloc();
 }
+// The nothrow form too (std::stable_sort's buffer): under AddressSanitizer it would otherwise come from ASan's
+// allocator and go back through the free() below, which ASan reports as a mismatch.
+void *operator new(std::size_t size, const std::nothrow_t &) noexcept
+{
+    if (countAllocations)
+        ++allocationCount;
+    return std::malloc(size ? size : 1);
+}
 void operator delete(void *memory) noexcept { std::free(memory); }
 void operator delete(void *memory, std::size_t) noexcept { std::free(memory); }
+void operator delete(void *memory, const std::nothrow_t &) noexcept { std::free(memory); }
 
 namespace
 {

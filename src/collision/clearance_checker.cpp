@@ -75,11 +75,7 @@ namespace burstar
 
     bool ClearanceValidityChecker::collisionFree(const double *q) const
     {
-        CollisionScratch &scratch = CollisionWorld::threadScratch();
-        world_->prepare(q, scratch);
-        if (world_->worldContact(scratch))
-            return false;
-        return !options_.checkSelfCollision || !world_->selfContact(scratch);
+        return !world_->contact(q, CollisionWorld::threadScratch(), options_.checkSelfCollision);
     }
 
     bool ClearanceValidityChecker::isValid(const ob::State *state) const
@@ -90,6 +86,27 @@ namespace burstar
         double *q = jointBuffer(map_.size());
         map_.toVector(state, q);
         return collisionFree(q);
+    }
+
+    bool ClearanceValidityChecker::isValidRemembered(const ob::State *state) const
+    {
+        CollisionScratch &scratch = CollisionWorld::threadScratch();
+        double *q = jointBuffer(map_.size());
+        map_.toVector(state, q);
+        std::vector<double> &remembered = scratch.rememberedValid;
+        if (scratch.rememberedWorld == world_->id() && remembered.size() == map_.size() &&
+            std::equal(remembered.begin(), remembered.end(), q))
+        {
+            collisionChecks_.fetch_add(1, std::memory_order_relaxed);
+            return true;
+        }
+        const bool valid = isValid(state);
+        if (valid)
+        {
+            remembered.assign(q, q + map_.size());
+            scratch.rememberedWorld = world_->id();
+        }
+        return valid;
     }
 
     bool ClearanceValidityChecker::isValid(const ob::State *state, double &dist) const
@@ -133,6 +150,21 @@ namespace burstar
         return collisionFree(q);
     }
 
+    bool ClearanceValidityChecker::canCheckAlongJoint(std::size_t joint) const
+    {
+        return joint < robot_->dof() && world_->canSweep(joint);
+    }
+
+    std::size_t ClearanceValidityChecker::firstInvalidAlongJoint(const double *q, std::size_t joint,
+                                                                 const double *values, std::size_t count) const
+    {
+        const std::size_t first = world_->firstSweepContact(q, joint, values, count, options_.checkSelfCollision,
+                                                            CollisionWorld::threadScratch());
+        // As many checks as isValid, state by state, would have made before it stopped.
+        collisionChecks_.fetch_add(first < count ? first + 1 : count, std::memory_order_relaxed);
+        return first;
+    }
+
     bool ClearanceValidityChecker::computeClearance(const double *q, ClearanceReport &report,
                                                     double stopBelow) const
     {
@@ -160,18 +192,25 @@ namespace burstar
         query.linkDistance = report.linkDistance.data();
         query.nearestOnRobot = report.linkNearestOnRobot.data();
         query.nearestOnWorld = report.linkNearestOnWorld.data();
-        const CollisionWorld::DistanceOutcome outcome = world_->worldDistance(scratch, query);
-        double distance = outcome.distance;
         // After an early stop the pairs not visited may still touch; validity must not depend on the threshold.
-        if (outcome.stoppedEarly && distance > 0.0 && world_->worldContact(scratch))
-            distance = 0.0;
+        query.contactAfterStop = true;
+        const CollisionWorld::DistanceOutcome outcome = world_->worldDistance(scratch, query);
+        const double distance = outcome.distance;
         report.clearance = distance - margin_;
         report.stoppedEarly = outcome.stoppedEarly;
         if (margin_ > 0.0)
             for (double &linkDistance : report.linkDistance)
                 linkDistance -= margin_;
 
-        robot_->enclosingRadii(scratch.poses.data(), report.jointRadii.data(), report.linkRadii.data());
+        // After an early stop the caller falls back on fixed primitives: the radii would go unused. +inf is the
+        // value no caller can over-trust.
+        if (outcome.stoppedEarly)
+        {
+            std::fill(report.jointRadii.begin(), report.jointRadii.end(), std::numeric_limits<double>::infinity());
+            std::fill(report.linkRadii.begin(), report.linkRadii.end(), std::numeric_limits<double>::infinity());
+        }
+        else
+            world_->enclosingRadii(scratch, report.jointRadii.data(), report.linkRadii.data());
 
         bool selfFree = true;
         if (checkSelf)

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cassert>
 #include <cmath>
+#include <cstring>
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -200,6 +201,36 @@ namespace burstar
                 }
             }
             entry.sphereCount = static_cast<std::uint32_t>(spheres_.size()) - entry.firstSphere;
+            entry.commonRadius = entry.sphereCount > 0 ? spheres_[entry.firstSphere].radius : -1.0;
+            for (std::uint32_t i = entry.firstSphere; i < entry.firstSphere + entry.sphereCount; ++i)
+                if (spheres_[i].radius != entry.commonRadius)
+                    entry.commonRadius = -1.0;
+            // The spheres that can be farthest from a joint axis. The distance to a line is convex, so among
+            // equal spheres whose centres lie exactly on one segment (a planar arm's link) the ends decide.
+            entry.firstFarthest = static_cast<std::uint32_t>(farthestCandidates_.size());
+            std::uint32_t endA = entry.firstSphere, endB = entry.firstSphere;
+            for (std::uint32_t i = entry.firstSphere; i < entry.firstSphere + entry.sphereCount; ++i)
+                for (std::uint32_t k = i + 1; k < entry.firstSphere + entry.sphereCount; ++k)
+                    if ((spheres_[i].centre - spheres_[k].centre).squaredNorm() >
+                        (spheres_[endA].centre - spheres_[endB].centre).squaredNorm())
+                    {
+                        endA = i;
+                        endB = k;
+                    }
+            bool onSegment = entry.commonRadius >= 0.0 && entry.sphereCount > 2;
+            const Eigen::Vector3d along = spheres_[endB].centre - spheres_[endA].centre;
+            for (std::uint32_t i = entry.firstSphere; i < entry.firstSphere + entry.sphereCount && onSegment; ++i)
+            {
+                const Eigen::Vector3d offset = spheres_[i].centre - spheres_[endA].centre;
+                const double t = offset.dot(along);
+                onSegment = offset.cross(along) == Eigen::Vector3d::Zero() && t >= 0.0 && t <= along.squaredNorm();
+            }
+            if (onSegment)
+                farthestCandidates_.insert(farthestCandidates_.end(), {endA, endB});
+            else
+                for (std::uint32_t i = entry.firstSphere; i < entry.firstSphere + entry.sphereCount; ++i)
+                    farthestCandidates_.push_back(i);
+            entry.farthestCount = static_cast<std::uint32_t>(farthestCandidates_.size()) - entry.firstFarthest;
             entry.clusterCount = static_cast<std::uint32_t>(clusters_.size()) - entry.firstCluster;
             entry.solidCount = static_cast<std::uint32_t>(solids_.size()) - entry.firstSolid;
 
@@ -244,6 +275,62 @@ namespace burstar
             pair.jointCount = static_cast<std::uint32_t>(selfPairJoints_.size()) - pair.firstJoint;
             selfPairs_.push_back(pair);
         }
+
+        const auto &joints = robot_->joints();
+        chain_.resize(links.size());
+        for (std::size_t k = 0; k < links.size(); ++k)
+        {
+            ChainLink &chainLink = chain_[k];
+            chainLink.parent = links[k].parent;
+            chainLink.joint = links[k].joint;
+            chainLink.originRotation = links[k].origin.linear();
+            chainLink.originTranslation = links[k].origin.translation();
+            chainLink.motion = Motion::Fixed;
+            chainLink.axisSign = 1.0;
+            chainLink.axis = Eigen::Vector3d::UnitZ();
+            if (chainLink.joint < 0)
+                continue;
+            const Joint &joint = joints[static_cast<std::size_t>(chainLink.joint)];
+            chainLink.axis = joint.axis;
+            if (joint.type == JointType::Prismatic)
+                chainLink.motion = Motion::Translate;
+            else if (joint.axis.x() == 0.0 && joint.axis.y() == 0.0)
+            {
+                chainLink.motion = Motion::RotateZ;
+                chainLink.axisSign = joint.axis.z() > 0.0 ? 1.0 : -1.0;
+            }
+            else
+                chainLink.motion = Motion::Rotate;
+        }
+        firstEntryFrom_.resize(links.size() + 1);
+        for (std::size_t k = 0, e = 0; k <= links.size(); ++k)
+        {
+            while (e < links_.size() && static_cast<std::size_t>(links_[e].link) < k)
+                ++e;
+            firstEntryFrom_[k] = static_cast<std::uint32_t>(e);
+        }
+
+        std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> partners(links_.size());
+        for (std::size_t p = 0; p < selfPairs_.size(); ++p)
+        {
+            const SelfPair &pair = selfPairs_[p];
+            partners[static_cast<std::size_t>(pair.a)].emplace_back(pair.b, p);
+            partners[static_cast<std::size_t>(pair.b)].emplace_back(pair.a, p);
+        }
+        for (const auto &list : partners)
+        {
+            partnerFirst_.push_back(static_cast<std::uint32_t>(partners_.size()));
+            for (const auto &[partner, pair] : list)
+            {
+                partners_.push_back(partner);
+                partnerPairs_.push_back(pair);
+            }
+        }
+        partnerFirst_.push_back(static_cast<std::uint32_t>(partners_.size()));
+
+        spheresOnly_ = solids_.empty();
+        // Sweeps place spheres only; a robot with boxes or cylinders is checked state by state.
+        canSweep_.assign(dof, !options_.fclOnly && spheresOnly_ ? 1 : 0);
     }
 
     CollisionWorld::~CollisionWorld() = default;
@@ -254,53 +341,274 @@ namespace burstar
         return scratch;
     }
 
-    void CollisionWorld::resizeScratch(CollisionScratch &scratch) const
+    void CollisionWorld::resizeGeometry(RobotGeometry &geometry) const
     {
         // Grow only: several worlds may share one thread's scratch.
-        if (scratch.poses.size() < robot_->linkCount())
-            scratch.poses.resize(robot_->linkCount());
-        if (scratch.sphereCentres.size() < spheres_.size())
-            scratch.sphereCentres.resize(spheres_.size());
-        if (scratch.boundCentres.size() < links_.size())
-            scratch.boundCentres.resize(links_.size());
-        if (scratch.clusterCentres.size() < clusters_.size())
-            scratch.clusterCentres.resize(clusters_.size());
+        if (geometry.poses.size() < robot_->linkCount())
+            geometry.poses.resize(robot_->linkCount(), Eigen::Isometry3d::Identity());
+        if (geometry.sphereCentres.size() < spheres_.size())
+            geometry.sphereCentres.resize(spheres_.size());
+        if (geometry.boundCentres.size() < links_.size())
+            geometry.boundCentres.resize(links_.size());
+        if (geometry.clusterCentres.size() < clusters_.size())
+            geometry.clusterCentres.resize(clusters_.size());
+        if (geometry.centresReady.size() < links_.size())
+            geometry.centresReady.resize(links_.size(), 0);
+        if (geometry.cosine.size() < robot_->dof())
+        {
+            geometry.cosine.resize(robot_->dof());
+            geometry.sine.resize(robot_->dof());
+        }
+    }
+
+    void CollisionWorld::resizeScratch(CollisionScratch &scratch) const
+    {
+        // Sizes only grow, and another world that grows them takes the scratch over.
+        if (scratch.owner == id_)
+            return;
+        resizeGeometry(scratch.geometry);
+        resizeGeometry(scratch.sweepBase);
+        for (RobotGeometry &spare : scratch.spares)
+        {
+            resizeGeometry(spare);
+            spare.jointValues.clear();
+        }
         if (scratch.nearestObstacle.size() < links_.size())
             scratch.nearestObstacle.resize(links_.size());
-        if (scratch.owner != id_)
+        if (scratch.baseDistance.size() < links_.size())
         {
-            std::fill(scratch.nearestObstacle.begin(), scratch.nearestObstacle.end(), -1);
-            scratch.nearestLink = 0;
-            scratch.owner = id_;
+            scratch.baseDistance.resize(links_.size());
+            scratch.baseDistanceCap.resize(links_.size());
         }
+        if (scratch.sweepSpheres.size() < spheres_.size())
+            scratch.sweepSpheres.resize(spheres_.size());
+        if (scratch.sweepClusters.size() < clusters_.size())
+            scratch.sweepClusters.resize(clusters_.size());
+        if (scratch.basePairDistance.size() < selfPairs_.size())
+        {
+            scratch.basePairDistance.resize(selfPairs_.size());
+            scratch.basePairCap.resize(selfPairs_.size());
+        }
+        if (scratch.baseReach.size() < links_.size() * robot_->dof())
+            scratch.baseReach.resize(links_.size() * robot_->dof());
+        if (scratch.baseUnmovedState.size() < robot_->dof())
+            scratch.baseUnmovedState.resize(robot_->dof());
+        // Nothing of another world's sweep base can be reused.
+        scratch.sweepBase.jointValues.clear();
+        std::fill(scratch.nearestObstacle.begin(), scratch.nearestObstacle.end(), -1);
+        scratch.nearestLink = 0;
+        // Another world's poses are no start for incremental kinematics.
+        scratch.geometry.jointValues.clear();
+        scratch.sweepBase.jointValues.clear();
+        scratch.owner = id_;
+    }
+
+    namespace
+    {
+        bool sameValue(double a, double b)
+        {
+            // Bitwise, so that a NaN marks "unknown" and -0 is not taken for +0.
+            return std::memcmp(&a, &b, sizeof(double)) == 0;
+        }
+
+        // out = parent * (rotation, translation), on the 3x4 part only (the last row stays 0 0 0 1).
+        void compose(const Eigen::Isometry3d &parent, const Eigen::Matrix3d &rotation,
+                     const Eigen::Vector3d &translation, Eigen::Isometry3d &out)
+        {
+            const double *p = parent.data();  // column-major 4x4
+            const double *r = rotation.data();
+            double *o = out.data();
+            for (int column = 0; column < 3; ++column)
+            {
+                const double r0 = r[3 * column], r1 = r[3 * column + 1], r2 = r[3 * column + 2];
+                o[4 * column] = p[0] * r0 + p[4] * r1 + p[8] * r2;
+                o[4 * column + 1] = p[1] * r0 + p[5] * r1 + p[9] * r2;
+                o[4 * column + 2] = p[2] * r0 + p[6] * r1 + p[10] * r2;
+            }
+            const double t0 = translation.x(), t1 = translation.y(), t2 = translation.z();
+            o[12] = p[0] * t0 + p[4] * t1 + p[8] * t2 + p[12];
+            o[13] = p[1] * t0 + p[5] * t1 + p[9] * t2 + p[13];
+            o[14] = p[2] * t0 + p[6] * t1 + p[10] * t2 + p[14];
+        }
+
+        Eigen::Vector3d transformPoint(const Eigen::Isometry3d &pose, const Eigen::Vector3d &point)
+        {
+            const double *p = pose.data();
+            const double x = point.x(), y = point.y(), z = point.z();
+            return {p[0] * x + p[4] * y + p[8] * z + p[12], p[1] * x + p[5] * y + p[9] * z + p[13],
+                    p[2] * x + p[6] * y + p[10] * z + p[14]};
+        }
+    }  // namespace
+
+    std::size_t CollisionWorld::updateKinematics(const double *q, RobotGeometry &geometry) const
+    {
+        const std::size_t dof = robot_->dof();
+        const auto &joints = robot_->joints();
+        std::size_t firstLink = chain_.size();
+        if (geometry.jointValues.size() != dof)
+        {
+            geometry.jointValues.assign(dof, std::numeric_limits<double>::quiet_NaN());
+            firstLink = 0;
+        }
+        for (std::size_t j = 0; j < dof; ++j)
+        {
+            if (sameValue(q[j], geometry.jointValues[j]))
+                continue;
+            geometry.jointValues[j] = q[j];
+            if (joints[j].type != JointType::Prismatic)
+            {
+                // Side by side, so that the compiler makes one sincos call of them.
+                const double c = std::cos(q[j]), s = std::sin(q[j]);
+                geometry.cosine[j] = c;
+                geometry.sine[j] = s;
+            }
+            firstLink = std::min(firstLink, static_cast<std::size_t>(joints[j].link));
+        }
+        // Links are stored parents first, and a link below joint j comes after j's child link.
+        for (std::size_t k = firstLink; k < chain_.size(); ++k)
+        {
+            const ChainLink &link = chain_[k];
+            Eigen::Isometry3d &pose = geometry.poses[k];
+            if (link.parent < 0)
+            {
+                pose.linear() = link.originRotation;
+                pose.translation() = link.originTranslation;
+            }
+            else
+                compose(geometry.poses[static_cast<std::size_t>(link.parent)], link.originRotation,
+                        link.originTranslation, pose);
+            if (link.motion == Motion::Fixed)
+                continue;
+            const auto j = static_cast<std::size_t>(link.joint);
+            double *m = pose.data();
+            switch (link.motion)
+            {
+                case Motion::RotateZ:
+                {
+                    // pose <- pose * Rot(+-z, q): the first two columns mix.
+                    const double c = geometry.cosine[j], s = link.axisSign * geometry.sine[j];
+                    for (int row = 0; row < 3; ++row)
+                    {
+                        const double x = m[row], y = m[4 + row];
+                        m[row] = c * x + s * y;
+                        m[4 + row] = c * y - s * x;
+                    }
+                    break;
+                }
+                case Motion::Rotate:
+                {
+                    // Rodrigues: Rot = c I + s [a]x + (1 - c) a a^T.
+                    const double c = geometry.cosine[j], s = geometry.sine[j], t = 1.0 - c;
+                    const double ax = link.axis.x(), ay = link.axis.y(), az = link.axis.z();
+                    Eigen::Matrix3d rotation;
+                    rotation << c + t * ax * ax, t * ax * ay - s * az, t * ax * az + s * ay,
+                                t * ay * ax + s * az, c + t * ay * ay, t * ay * az - s * ax,
+                                t * az * ax - s * ay, t * az * ay + s * ax, c + t * az * az;
+                    const Eigen::Matrix3d linear = pose.linear() * rotation;
+                    pose.linear() = linear;
+                    break;
+                }
+                case Motion::Translate:
+                    pose.translation() += pose.linear() * (q[j] * link.axis);
+                    break;
+                case Motion::Fixed:
+                    break;
+            }
+        }
+        return firstLink < chain_.size() ? firstEntryFrom_[firstLink] : links_.size();
+    }
+
+    void CollisionWorld::placeCentres(RobotGeometry &geometry, std::size_t index) const
+    {
+        const LinkEntry &entry = links_[index];
+        const Eigen::Isometry3d &pose = geometry.poses[static_cast<std::size_t>(entry.link)];
+        for (std::uint32_t c = entry.firstCluster; c < entry.firstCluster + entry.clusterCount; ++c)
+            geometry.clusterCentres[c] = transformPoint(pose, clusters_[c].centre);
+        for (std::uint32_t i = entry.firstSphere; i < entry.firstSphere + entry.sphereCount; ++i)
+            geometry.sphereCentres[i] = transformPoint(pose, spheres_[i].centre);
+        geometry.centresReady[index] = 1;
+    }
+
+    std::size_t CollisionWorld::firstChangedLink(const RobotGeometry &geometry, const double *q) const
+    {
+        if (geometry.jointValues.size() != robot_->dof())
+            return 0;
+        std::size_t first = chain_.size();
+        for (std::size_t j = 0; j < robot_->dof(); ++j)
+            if (!sameValue(q[j], geometry.jointValues[j]))
+                first = std::min(first, static_cast<std::size_t>(robot_->joints()[j].link));
+        return first;
+    }
+
+    void CollisionWorld::takeNearestGeometry(const double *q, CollisionScratch &scratch, bool sweepBaseToo) const
+    {
+        std::size_t unchanged = firstChangedLink(scratch.geometry, q);
+        RobotGeometry *nearest = nullptr;
+        for (RobotGeometry &spare : scratch.spares)
+        {
+            const std::size_t spareUnchanged = firstChangedLink(spare, q);
+            if (spareUnchanged > unchanged)
+            {
+                unchanged = spareUnchanged;
+                nearest = &spare;
+            }
+        }
+        // A search expands a child of the state it expanded last, more often than not: the sweep base still
+        // holds that state, and then only the links below the changed joint move.
+        if (sweepBaseToo && firstChangedLink(scratch.sweepBase, q) > unchanged)
+        {
+            std::swap(scratch.geometry, scratch.sweepBase);
+            scratch.sweepBase.jointValues.clear();  // its distances belong to the geometry just taken
+            return;
+        }
+        if (nearest)
+            std::swap(scratch.geometry, *nearest);  // the geometry left behind becomes a spare
     }
 
     void CollisionWorld::prepare(const double *q, CollisionScratch &scratch) const
     {
         resizeScratch(scratch);
-        robot_->forwardKinematics(q, scratch.poses.data());
+        takeNearestGeometry(q, scratch, true);
+        RobotGeometry &geometry = scratch.geometry;
+        const std::size_t changed = updateKinematics(q, geometry);
         for (std::size_t e = 0; e < links_.size(); ++e)
         {
-            const LinkEntry &entry = links_[e];
-            const Eigen::Isometry3d &pose = scratch.poses[static_cast<std::size_t>(entry.link)];
-            scratch.boundCentres[e] = pose * entry.boundCentre;
-            for (std::uint32_t c = entry.firstCluster; c < entry.firstCluster + entry.clusterCount; ++c)
-                scratch.clusterCentres[c] = pose * clusters_[c].centre;
-            for (std::uint32_t i = entry.firstSphere; i < entry.firstSphere + entry.sphereCount; ++i)
-                scratch.sphereCentres[i] = pose * spheres_[i].centre;
+            if (e >= changed)
+                geometry.boundCentres[e] =
+                    transformPoint(geometry.poses[static_cast<std::size_t>(links_[e].link)], links_[e].boundCentre);
+            else if (geometry.centresReady[e])
+                continue;
+            placeCentres(geometry, e);
         }
     }
 
-    CollisionWorld::Part CollisionWorld::part(const CollisionScratch &scratch, const LinkEntry &entry,
+    bool CollisionWorld::contact(const double *q, CollisionScratch &scratch, bool self) const
+    {
+        resizeScratch(scratch);
+        takeNearestGeometry(q, scratch, false);
+        RobotGeometry &geometry = scratch.geometry;
+        const std::size_t changed = updateKinematics(q, geometry);
+        for (std::size_t e = changed; e < links_.size(); ++e)
+        {
+            geometry.boundCentres[e] =
+                transformPoint(geometry.poses[static_cast<std::size_t>(links_[e].link)], links_[e].boundCentre);
+            geometry.centresReady[e] = 0;
+        }
+        if (worldContact(scratch))
+            return true;
+        return self && selfContact(scratch);
+    }
+
+    CollisionWorld::Part CollisionWorld::part(const RobotGeometry &geometry, const LinkEntry &entry,
                                               std::uint32_t k) const
     {
         if (k < entry.sphereCount)
         {
             const std::uint32_t i = entry.firstSphere + k;
-            return {sphereGeometry_[i].get(), translation(scratch.sphereCentres[i]), spheres_[i].radius};
+            return {sphereGeometry_[i].get(), translation(geometry.sphereCentres[i]), spheres_[i].radius};
         }
         const RobotSolid &solid = solids_[entry.firstSolid + (k - entry.sphereCount)];
-        return {solid.geometry.get(), scratch.poses[static_cast<std::size_t>(entry.link)] * solid.pose,
+        return {solid.geometry.get(), geometry.poses[static_cast<std::size_t>(entry.link)] * solid.pose,
                 solid.boundRadius};
     }
 
@@ -360,7 +668,7 @@ namespace burstar
                                       double stopBelow, double &best, Nearest &nearest) const
     {
         const LinkEntry &entry = links_[index];
-        const Eigen::Vector3d &boundCentre = scratch.boundCentres[index];
+        const Eigen::Vector3d &boundCentre = scratch.geometry.boundCentres[index];
         const double boundRadius = entry.boundRadius;
         const std::uint32_t sphereCount = entry.sphereCount;
 
@@ -378,7 +686,7 @@ namespace burstar
                 if (entry.clusterCount > 1)
                 {
                     const double reach = std::min(best, cap) + cluster.radius;
-                    if (squaredDistance(scratch.clusterCentres[c]) >= reach * reach)
+                    if (squaredDistance(scratch.geometry.clusterCentres[c]) >= reach * reach)
                         continue;
                 }
                 const std::uint32_t end = cluster.firstSphere + cluster.sphereCount;
@@ -386,7 +694,7 @@ namespace burstar
                 {
                     const double radius = spheres_[i].radius;
                     const double limit = std::min(best, cap) + radius;
-                    const double squared = squaredDistance(scratch.sphereCentres[i]);
+                    const double squared = squaredDistance(scratch.geometry.sphereCentres[i]);
                     if (squared < limit * limit)
                     {
                         best = std::max(std::sqrt(squared) - radius, 0.0);
@@ -457,7 +765,7 @@ namespace burstar
 
         for (std::uint32_t k = sphereCount; k < sphereCount + entry.solidCount; ++k)
         {
-            const Part solid = part(scratch, entry, k);
+            const Part solid = part(scratch.geometry, entry, k);
             for (std::int32_t o : entry.obstacles)
             {
                 if (obstacleLowerBound(solid.pose.translation(), solid.boundRadius, o) >= std::min(best, cap))
@@ -484,7 +792,7 @@ namespace burstar
         const LinkEntry &entry = links_[index];
         for (std::uint32_t k = 0; k < entry.sphereCount + entry.solidCount; ++k)
         {
-            const Part robotPart = part(scratch, entry, k);
+            const Part robotPart = part(scratch.geometry, entry, k);
             for (std::int32_t o : entry.obstacles)
             {
                 const ObstacleEntry &obstacle = obstacles_[static_cast<std::size_t>(o)];
@@ -554,7 +862,7 @@ namespace burstar
                 {
                     if (nearest.sphere >= 0)
                     {
-                        const Eigen::Vector3d &centre = scratch.sphereCentres[static_cast<std::size_t>(nearest.sphere)];
+                        const Eigen::Vector3d &centre = scratch.geometry.sphereCentres[static_cast<std::size_t>(nearest.sphere)];
                         nearest.onWorld = closestObstaclePoint(centre, nearest.obstacle);
                         nearest.onRobot = kernels::sphereSurfacePointTowards(
                             centre, spheres_[static_cast<std::size_t>(nearest.sphere)].radius, nearest.onWorld);
@@ -571,6 +879,14 @@ namespace burstar
             if (stop)
             {
                 outcome.stoppedEarly = true;
+                // The links finished before were free; the one cut short and those not visited may touch.
+                if (query.contactAfterStop && outcome.distance > 0.0)
+                    for (std::size_t rest = step; rest < count; ++rest)
+                        if (linkContact(scratch, (start + rest) % count))
+                        {
+                            outcome.distance = 0.0;
+                            break;
+                        }
                 break;
             }
             if (!profile && outcome.distance <= 0.0)
@@ -583,11 +899,14 @@ namespace burstar
     bool CollisionWorld::linkContact(CollisionScratch &scratch, std::size_t index) const
     {
         const LinkEntry &entry = links_[index];
+        RobotGeometry &geometry = scratch.geometry;
         if (options_.fclOnly)
         {
+            if (!geometry.centresReady[index])
+                placeCentres(geometry, index);
             for (std::uint32_t k = 0; k < entry.sphereCount + entry.solidCount; ++k)
             {
-                const Part robotPart = part(scratch, entry, k);
+                const Part robotPart = part(scratch.geometry, entry, k);
                 for (std::int32_t o : entry.obstacles)
                 {
                     const ObstacleEntry &obstacle = obstacles_[static_cast<std::size_t>(o)];
@@ -598,18 +917,21 @@ namespace burstar
             return false;
         }
 
-        const Eigen::Vector3d &boundCentre = scratch.boundCentres[index];
+        const Eigen::Vector3d &boundCentre = geometry.boundCentres[index];
         auto touches = [&](const auto &squaredDistance, std::int32_t obstacle) -> bool
         {
             if (squaredDistance(boundCentre) > entry.boundRadius * entry.boundRadius)
                 return false;
+            // Most links are nowhere near an obstacle: their spheres are placed only once one is.
+            if (!geometry.centresReady[index])
+                placeCentres(geometry, index);
             for (std::uint32_t c = entry.firstCluster; c < entry.firstCluster + entry.clusterCount; ++c)
             {
                 const SphereCluster &cluster = clusters_[c];
-                if (entry.clusterCount > 1 && squaredDistance(scratch.clusterCentres[c]) > cluster.radius * cluster.radius)
+                if (entry.clusterCount > 1 && squaredDistance(scratch.geometry.clusterCentres[c]) > cluster.radius * cluster.radius)
                     continue;
                 for (std::uint32_t i = cluster.firstSphere; i < cluster.firstSphere + cluster.sphereCount; ++i)
-                    if (squaredDistance(scratch.sphereCentres[i]) <= spheres_[i].radius * spheres_[i].radius)
+                    if (squaredDistance(scratch.geometry.sphereCentres[i]) <= spheres_[i].radius * spheres_[i].radius)
                     {
                         scratch.nearestObstacle[index] = obstacle;
                         return true;
@@ -672,7 +994,7 @@ namespace burstar
         }
         for (std::uint32_t k = entry.sphereCount; k < entry.sphereCount + entry.solidCount; ++k)
         {
-            const Part solid = part(scratch, entry, k);
+            const Part solid = part(scratch.geometry, entry, k);
             for (std::int32_t o : entry.obstacles)
             {
                 if (obstacleLowerBound(solid.pose.translation(), solid.boundRadius, o) > 0.0)
@@ -726,7 +1048,7 @@ namespace burstar
                     const SphereCluster &clusterA = clusters_[ca];
                     const SphereCluster &clusterB = clusters_[cb];
                     const double reach = best + clusterA.radius + clusterB.radius;
-                    if ((scratch.clusterCentres[ca] - scratch.clusterCentres[cb]).squaredNorm() >= reach * reach)
+                    if ((scratch.geometry.clusterCentres[ca] - scratch.geometry.clusterCentres[cb]).squaredNorm() >= reach * reach)
                         continue;
                     for (std::uint32_t i = clusterA.firstSphere; i < clusterA.firstSphere + clusterA.sphereCount; ++i)
                         for (std::uint32_t j = clusterB.firstSphere; j < clusterB.firstSphere + clusterB.sphereCount;
@@ -734,7 +1056,7 @@ namespace burstar
                         {
                             const double radii = spheres_[i].radius + spheres_[j].radius;
                             const double limit = best + radii;
-                            const double squared = (scratch.sphereCentres[i] - scratch.sphereCentres[j]).squaredNorm();
+                            const double squared = (scratch.geometry.sphereCentres[i] - scratch.geometry.sphereCentres[j]).squaredNorm();
                             if (squared < limit * limit)
                             {
                                 best = std::sqrt(squared) - radii;
@@ -752,10 +1074,10 @@ namespace burstar
             const std::uint32_t firstB = k < closedFormA ? b.sphereCount : 0;
             if (firstB >= partsB)
                 continue;
-            const Part partA = part(scratch, a, k);
+            const Part partA = part(scratch.geometry, a, k);
             for (std::uint32_t l = firstB; l < partsB; ++l)
             {
-                const Part partB = part(scratch, b, l);
+                const Part partB = part(scratch.geometry, b, l);
                 if (!options_.fclOnly && (partA.pose.translation() - partB.pose.translation()).norm() -
                                                  partA.boundRadius - partB.boundRadius >=
                                              best)
@@ -795,8 +1117,8 @@ namespace burstar
                 const LinkEntry &a = links_[static_cast<std::size_t>(pair.a)];
                 const LinkEntry &b = links_[static_cast<std::size_t>(pair.b)];
                 const double bound =
-                    (scratch.boundCentres[static_cast<std::size_t>(pair.a)] -
-                     scratch.boundCentres[static_cast<std::size_t>(pair.b)])
+                    (scratch.geometry.boundCentres[static_cast<std::size_t>(pair.a)] -
+                     scratch.geometry.boundCentres[static_cast<std::size_t>(pair.b)])
                         .norm() -
                     a.boundRadius - b.boundRadius;
                 if (bound >= threshold)
@@ -811,10 +1133,13 @@ namespace burstar
         return minimum;
     }
 
-    bool CollisionWorld::pairContact(const CollisionScratch &scratch, const SelfPair &pair) const
+    bool CollisionWorld::pairContact(CollisionScratch &scratch, const SelfPair &pair) const
     {
         const LinkEntry &a = links_[static_cast<std::size_t>(pair.a)];
         const LinkEntry &b = links_[static_cast<std::size_t>(pair.b)];
+        for (const std::int32_t index : {pair.a, pair.b})
+            if (!scratch.geometry.centresReady[static_cast<std::size_t>(index)])
+                placeCentres(scratch.geometry, static_cast<std::size_t>(index));
         std::uint32_t closedFormA = 0;
         if (!options_.fclOnly)
         {
@@ -825,14 +1150,14 @@ namespace burstar
                     const SphereCluster &clusterA = clusters_[ca];
                     const SphereCluster &clusterB = clusters_[cb];
                     const double reach = clusterA.radius + clusterB.radius;
-                    if ((scratch.clusterCentres[ca] - scratch.clusterCentres[cb]).squaredNorm() > reach * reach)
+                    if ((scratch.geometry.clusterCentres[ca] - scratch.geometry.clusterCentres[cb]).squaredNorm() > reach * reach)
                         continue;
                     for (std::uint32_t i = clusterA.firstSphere; i < clusterA.firstSphere + clusterA.sphereCount; ++i)
                         for (std::uint32_t j = clusterB.firstSphere; j < clusterB.firstSphere + clusterB.sphereCount;
                              ++j)
                         {
                             const double radii = spheres_[i].radius + spheres_[j].radius;
-                            if ((scratch.sphereCentres[i] - scratch.sphereCentres[j]).squaredNorm() <= radii * radii)
+                            if ((scratch.geometry.sphereCentres[i] - scratch.geometry.sphereCentres[j]).squaredNorm() <= radii * radii)
                                 return true;
                         }
                 }
@@ -844,10 +1169,10 @@ namespace burstar
             const std::uint32_t firstB = k < closedFormA ? b.sphereCount : 0;
             if (firstB >= partsB)
                 continue;
-            const Part partA = part(scratch, a, k);
+            const Part partA = part(scratch.geometry, a, k);
             for (std::uint32_t l = firstB; l < partsB; ++l)
             {
-                const Part partB = part(scratch, b, l);
+                const Part partB = part(scratch.geometry, b, l);
                 if (!options_.fclOnly && (partA.pose.translation() - partB.pose.translation()).norm() >
                                              partA.boundRadius + partB.boundRadius)
                     continue;
@@ -858,7 +1183,7 @@ namespace burstar
         return false;
     }
 
-    bool CollisionWorld::selfContact(const CollisionScratch &scratch) const
+    bool CollisionWorld::selfContact(CollisionScratch &scratch) const
     {
         assert(scratch.owner == id_ && "prepare() the scratch with this world first");
         for (const SelfPair &pair : selfPairs_)
@@ -867,8 +1192,8 @@ namespace burstar
             {
                 const LinkEntry &a = links_[static_cast<std::size_t>(pair.a)];
                 const LinkEntry &b = links_[static_cast<std::size_t>(pair.b)];
-                if ((scratch.boundCentres[static_cast<std::size_t>(pair.a)] -
-                     scratch.boundCentres[static_cast<std::size_t>(pair.b)])
+                if ((scratch.geometry.boundCentres[static_cast<std::size_t>(pair.a)] -
+                     scratch.geometry.boundCentres[static_cast<std::size_t>(pair.b)])
                         .norm() > a.boundRadius + b.boundRadius)
                     continue;
             }
@@ -876,5 +1201,425 @@ namespace burstar
                 return true;
         }
         return false;
+    }
+
+    void CollisionWorld::enclosingRadii(const CollisionScratch &scratch, double *jointRadii, double *linkRadii) const
+    {
+        const RobotGeometry &geometry = scratch.geometry;
+        if (!spheresOnly_)
+        {
+            robot_->enclosingRadii(geometry.poses.data(), jointRadii, linkRadii);
+            return;
+        }
+        // The same bound as RobotModel's for sphere robots, from the sphere centres prepare() placed: each
+        // sphere's farthest point from the axis is its centre's distance plus its radius.
+        const auto &joints = robot_->joints();
+        const std::size_t dof = joints.size();
+        const std::size_t linkCount = robot_->linkCount();
+        if (linkRadii)
+            std::fill(linkRadii, linkRadii + dof * linkCount, 0.0);
+        for (std::size_t j = 0; j < dof; ++j)
+        {
+            const Joint &joint = joints[j];
+            const auto first = static_cast<std::size_t>(joint.link);
+            if (joint.type == JointType::Prismatic)
+            {
+                jointRadii[j] = 1.0;
+                if (linkRadii)
+                    for (std::size_t k = first; k < linkCount; ++k)
+                        linkRadii[j * linkCount + k] = robot_->moves(j, k) ? 1.0 : 0.0;
+                continue;
+            }
+            const Eigen::Isometry3d &frame = geometry.poses[first];
+            const Eigen::Vector3d point = frame.translation();
+            const Eigen::Vector3d direction = frame.linear() * joint.axis;
+            double jointRadius = 0.0;
+            for (std::size_t e = firstEntryFrom_[first]; e < links_.size(); ++e)
+            {
+                const LinkEntry &entry = links_[e];
+                if (!robot_->moves(j, static_cast<std::size_t>(entry.link)))
+                    continue;
+                double linkRadius = 0.0;
+                const std::uint32_t *candidate = farthestCandidates_.data() + entry.firstFarthest;
+                if (entry.commonRadius >= 0.0)
+                {
+                    // One square root per link: the farthest centre decides.
+                    double farthest = 0.0;
+                    for (std::uint32_t c = 0; c < entry.farthestCount; ++c)
+                        farthest = std::max(farthest,
+                                            (geometry.sphereCentres[candidate[c]] - point).cross(direction).squaredNorm());
+                    linkRadius = std::sqrt(farthest) + entry.commonRadius;
+                }
+                else
+                    for (std::uint32_t c = 0; c < entry.farthestCount; ++c)
+                        linkRadius = std::max(linkRadius,
+                                              (geometry.sphereCentres[candidate[c]] - point).cross(direction).norm() +
+                                                  spheres_[candidate[c]].radius);
+                if (linkRadii)
+                    linkRadii[j * linkCount + static_cast<std::size_t>(entry.link)] = linkRadius;
+                jointRadius = std::max(jointRadius, linkRadius);
+            }
+            jointRadii[j] = jointRadius;
+        }
+    }
+
+    namespace
+    {
+        // Certificates stop this far short of touching: far above rounding, far below any clearance that
+        // matters.
+        constexpr double kSweepSlack = 1e-9;
+        constexpr double kTwoPi = 6.283185307179586476925286766559;
+    }  // namespace
+
+    double CollisionWorld::sweepDistance(std::size_t index, const Eigen::Vector3d &bound,
+                                         const Eigen::Vector3d *clusterCentres, const Eigen::Vector3d *sphereCentres,
+                                         double cap, bool world, const std::size_t *selfJoint,
+                                         const CollisionScratch &scratch) const
+    {
+        const LinkEntry &entry = links_[index];
+        double best = cap;
+        // As in linkDistance: squared distances against (best + radius)^2, a square root only on improvement.
+        auto visit = [&](const auto &squaredDistance) -> bool
+        {
+            const double linkReach = best + entry.boundRadius;
+            if (squaredDistance(bound) >= linkReach * linkReach)
+                return false;
+            for (std::uint32_t c = entry.firstCluster; c < entry.firstCluster + entry.clusterCount; ++c)
+            {
+                const SphereCluster &cluster = clusters_[c];
+                if (entry.clusterCount > 1)
+                {
+                    const double reach = best + cluster.radius;
+                    if (squaredDistance(clusterCentres[c]) >= reach * reach)
+                        continue;
+                }
+                for (std::uint32_t i = cluster.firstSphere; i < cluster.firstSphere + cluster.sphereCount; ++i)
+                {
+                    const double radius = spheres_[i].radius;
+                    const double limit = best + radius;
+                    const double squared = squaredDistance(sphereCentres[i]);
+                    if (squared < limit * limit)
+                    {
+                        best = std::max(std::sqrt(squared) - radius, 0.0);
+                        if (best <= 0.0)
+                            return true;
+                    }
+                }
+            }
+            return false;
+        };
+        if (world)
+        {
+            auto visitBox = [&](std::int32_t b)
+            {
+                const BoxObstacle &box = boxes_[static_cast<std::size_t>(b)];
+                if (box.axisAligned)
+                    return visit([&box](const Eigen::Vector3d &p)
+                                 { return kernels::pointAlignedBoxSquaredDistance(p, box.centre, box.halfExtents); });
+                return visit([&box](const Eigen::Vector3d &p)
+                             { return kernels::pointBoxSquaredDistance(p, box.worldToLocal, box.centre, box.halfExtents); });
+            };
+            auto visitSphere = [&](std::int32_t o)
+            {
+                const SphereObstacle &sphere = sphereObstacles_[static_cast<std::size_t>(o)];
+                return visit([&sphere](const Eigen::Vector3d &p)
+                             { return kernels::pointSphereSquaredDistance(p, sphere.centre, sphere.radius); });
+            };
+            auto visitCylinder = [&](std::int32_t c)
+            {
+                const CylinderObstacle &cylinder = cylinders_[static_cast<std::size_t>(c)];
+                return visit(
+                    [&cylinder](const Eigen::Vector3d &p)
+                    {
+                        return kernels::pointCylinderSquaredDistance(p, cylinder.worldToLocal, cylinder.centre,
+                                                                     cylinder.radius, cylinder.halfLength);
+                    });
+            };
+            // The obstacle the clearance queries found nearest to this link first: the bound it gives prunes
+            // most others.
+            const std::int32_t guess = scratch.nearestObstacle[index];
+            if (guess >= 0)
+            {
+                const ObstacleEntry &obstacle = obstacles_[static_cast<std::size_t>(guess)];
+                const bool touched = obstacle.type == ShapeType::Box    ? visitBox(obstacle.index) :
+                                     obstacle.type == ShapeType::Sphere ? visitSphere(obstacle.index) :
+                                                                          visitCylinder(obstacle.index);
+                if (touched)
+                    return 0.0;
+            }
+            for (const std::int32_t b : entry.boxes)
+                if (boxes_[static_cast<std::size_t>(b)].obstacle != guess && visitBox(b))
+                    return 0.0;
+            for (const std::int32_t o : entry.spheres)
+                if (sphereObstacles_[static_cast<std::size_t>(o)].obstacle != guess && visitSphere(o))
+                    return 0.0;
+            for (const std::int32_t c : entry.cylinders)
+                if (cylinders_[static_cast<std::size_t>(c)].obstacle != guess && visitCylinder(c))
+                    return 0.0;
+        }
+        if (!selfJoint)
+            return best;
+
+        // Partners the joint does not move stand still at the sweep base: obstacles made of spheres.
+        const RobotGeometry &base = scratch.sweepBase;
+        for (std::uint32_t p = partnerFirst_[index]; p < partnerFirst_[index + 1] && best > 0.0; ++p)
+        {
+            const std::uint32_t l = partners_[p];
+            if (robot_->moves(*selfJoint, static_cast<std::size_t>(links_[l].link)))
+                continue;
+            best = spherePairDistance(index, bound, clusterCentres, sphereCentres, l, base.boundCentres[l],
+                                      base.clusterCentres.data(), base.sphereCentres.data(), best);
+        }
+        return best;
+    }
+
+    double CollisionWorld::spherePairDistance(std::size_t a, const Eigen::Vector3d &boundA,
+                                              const Eigen::Vector3d *clustersA, const Eigen::Vector3d *spheresA,
+                                              std::size_t b, const Eigen::Vector3d &boundB,
+                                              const Eigen::Vector3d *clustersB, const Eigen::Vector3d *spheresB,
+                                              double best) const
+    {
+        const LinkEntry &entryA = links_[a];
+        const LinkEntry &entryB = links_[b];
+        const double pairReach = best + entryA.boundRadius + entryB.boundRadius;
+        if ((boundA - boundB).squaredNorm() >= pairReach * pairReach)
+            return best;
+        for (std::uint32_t ca = entryA.firstCluster; ca < entryA.firstCluster + entryA.clusterCount; ++ca)
+            for (std::uint32_t cb = entryB.firstCluster; cb < entryB.firstCluster + entryB.clusterCount; ++cb)
+            {
+                const SphereCluster &clusterA = clusters_[ca];
+                const SphereCluster &clusterB = clusters_[cb];
+                const double reach = best + clusterA.radius + clusterB.radius;
+                if ((clustersA[ca] - clustersB[cb]).squaredNorm() >= reach * reach)
+                    continue;
+                for (std::uint32_t i = clusterA.firstSphere; i < clusterA.firstSphere + clusterA.sphereCount; ++i)
+                    for (std::uint32_t k = clusterB.firstSphere; k < clusterB.firstSphere + clusterB.sphereCount; ++k)
+                    {
+                        const double radii = spheres_[i].radius + spheres_[k].radius;
+                        const double limit = best + radii;
+                        const double squared = (spheresA[i] - spheresB[k]).squaredNorm();
+                        if (squared < limit * limit)
+                        {
+                            best = std::max(std::sqrt(squared) - radii, 0.0);
+                            if (best <= 0.0)
+                                return 0.0;
+                        }
+                    }
+            }
+        return best;
+    }
+
+    double CollisionWorld::basePairDistance(std::size_t pair, double cap, CollisionScratch &scratch) const
+    {
+        double &known = scratch.basePairDistance[pair];
+        double &knownCap = scratch.basePairCap[pair];
+        // As baseDistance: exact below the cap it was computed with, else only known to be at least that.
+        if (known < knownCap || known >= cap)
+            return known;
+        const RobotGeometry &base = scratch.sweepBase;
+        const auto a = static_cast<std::size_t>(selfPairs_[pair].a);
+        const auto b = static_cast<std::size_t>(selfPairs_[pair].b);
+        known = spherePairDistance(a, base.boundCentres[a], base.clusterCentres.data(), base.sphereCentres.data(), b,
+                                   base.boundCentres[b], base.clusterCentres.data(), base.sphereCentres.data(), cap);
+        knownCap = cap;
+        return known;
+    }
+
+    double CollisionWorld::baseDistance(std::size_t index, std::size_t joint, double cap, bool self,
+                                        CollisionScratch &scratch) const
+    {
+        const RobotGeometry &base = scratch.sweepBase;
+        // A remembered value serves when it is exact (below the cap it was computed with) or already enough.
+        double &world = scratch.baseDistance[index];
+        double &worldCap = scratch.baseDistanceCap[index];
+        if (!(world < worldCap || world >= cap))
+        {
+            world = sweepDistance(index, base.boundCentres[index], base.clusterCentres.data(),
+                                  base.sphereCentres.data(), cap, true, nullptr, scratch);
+            worldCap = cap;
+        }
+        double distance = world;
+        if (!self)
+            return distance;
+        // And the self partners the joint does not move: pair by pair, remembered for every joint's edges.
+        for (std::uint32_t p = partnerFirst_[index]; p < partnerFirst_[index + 1] && distance > 0.0; ++p)
+            if (!robot_->moves(joint, static_cast<std::size_t>(links_[partners_[p]].link)))
+                distance = std::min(distance, basePairDistance(partnerPairs_[p], std::min(distance, cap), scratch));
+        return distance;
+    }
+
+    bool CollisionWorld::sweepBaseServes(const RobotGeometry &geometry, const double *q, std::size_t joint) const
+    {
+        if (geometry.jointValues.size() != robot_->dof())
+            return false;
+        for (std::size_t j = 0; j < robot_->dof(); ++j)
+            if (j != joint && !sameValue(q[j], geometry.jointValues[j]))
+                return false;
+        return true;
+    }
+
+    std::size_t CollisionWorld::firstSweepContact(const double *from, std::size_t joint, const double *values,
+                                                  std::size_t count, bool self, CollisionScratch &scratch) const
+    {
+        assert(canSweep(joint));
+        resizeScratch(scratch);
+        // The samples are offsets of the moving joint from the base, so any base that differs from `from` in
+        // that joint alone serves: the edges out of one lattice state share one base, certified prefix or not.
+        if (!sweepBaseServes(scratch.sweepBase, from, joint))
+        {
+            RobotGeometry &base = scratch.sweepBase;
+            std::size_t changed = 0;
+            RobotGeometry &current = scratch.geometry;
+            const bool currentPlaced = std::all_of(current.centresReady.begin(),
+                                                   current.centresReady.begin() + static_cast<long>(links_.size()),
+                                                   [](char ready) { return ready != 0; });
+            if (currentPlaced && sweepBaseServes(current, from, joint))
+                std::swap(current, base);  // the clearance query of the state being expanded placed everything
+            else
+            {
+                changed = updateKinematics(from, base);
+                for (std::size_t e = changed; e < links_.size(); ++e)
+                {
+                    base.boundCentres[e] =
+                        transformPoint(base.poses[static_cast<std::size_t>(links_[e].link)], links_[e].boundCentre);
+                    placeCentres(base, e);
+                }
+            }
+            std::fill(scratch.baseDistance.begin() + static_cast<long>(changed), scratch.baseDistance.end(), -kInfinity);
+            std::fill(scratch.baseDistanceCap.begin() + static_cast<long>(changed), scratch.baseDistanceCap.end(),
+                      -kInfinity);
+            std::fill(scratch.baseReach.begin(), scratch.baseReach.end(), -1.0);
+            std::fill(scratch.baseUnmovedState.begin(), scratch.baseUnmovedState.end(), 0);
+            std::fill(scratch.basePairDistance.begin(), scratch.basePairDistance.end(), -kInfinity);
+            std::fill(scratch.basePairCap.begin(), scratch.basePairCap.end(), -kInfinity);
+        }
+        if (count == 0)
+            return 0;
+
+        const RobotGeometry &base = scratch.sweepBase;
+        const Joint &moving = robot_->joints()[joint];
+        const auto jointLink = static_cast<std::size_t>(moving.link);
+        const Eigen::Vector3d point = base.poses[jointLink].translation();
+        const Eigen::Vector3d direction = base.poses[jointLink].linear() * moving.axis;
+        const bool translate = moving.type == JointType::Prismatic;
+        const double baseValue = base.jointValues[joint];
+        auto offsetOf = [&](double value)
+        {
+            const double offset = value - baseValue;
+            return moving.wraps() ? std::remainder(offset, kTwoPi) : offset;
+        };
+        std::vector<double> &offsets = scratch.sweepOffsets;
+        offsets.resize(count);
+        double maxOffset = 0.0, lowest = kInfinity, highest = -kInfinity;
+        for (std::size_t i = 0; i < count; ++i)
+        {
+            offsets[i] = offsetOf(values[i]);
+            maxOffset = std::max(maxOffset, std::abs(offsets[i]));
+            lowest = std::min(lowest, offsets[i]);
+            highest = std::max(highest, offsets[i]);
+        }
+
+        // What the joint does not move is where it is at the base, at every sample: links against the world,
+        // and the self pairs whose relative pose the joint does not change. Touching there, every sample does.
+        char &unmoved = scratch.baseUnmovedState[joint];
+        if (unmoved == 0)
+        {
+            unmoved = 1;
+            for (std::size_t e = 0; e < links_.size() && unmoved == 1; ++e)
+                if (!robot_->moves(joint, static_cast<std::size_t>(links_[e].link)) &&
+                    baseDistance(e, joint, 2.0 * kSweepSlack, false, scratch) <= 0.0)
+                    unmoved = 2;
+            for (std::size_t p = 0; p < selfPairs_.size() && self && unmoved == 1; ++p)
+            {
+                const bool movesA = robot_->moves(joint, static_cast<std::size_t>(links_[selfPairs_[p].a].link));
+                const bool movesB = robot_->moves(joint, static_cast<std::size_t>(links_[selfPairs_[p].b].link));
+                if (movesA == movesB && basePairDistance(p, 2.0 * kSweepSlack, scratch) <= 0.0)
+                    unmoved = 2;
+            }
+        }
+        if (unmoved == 2)
+            return 0;
+
+        // Link by link: the first sample in the given order at which the link touches something. Samples later
+        // than the earliest contact found so far no longer matter.
+        const std::size_t *selfJoint = self ? &joint : nullptr;
+        scratch.sweepTurnReady.assign(count, 0);
+        if (scratch.sweepTurns.size() < count)
+            scratch.sweepTurns.resize(count);
+        std::size_t first = count;
+        for (std::size_t e = firstEntryFrom_[jointLink]; e < links_.size() && first > 0; ++e)
+        {
+            const LinkEntry &entry = links_[e];
+            if (!robot_->moves(joint, static_cast<std::size_t>(entry.link)))
+                continue;
+            // How far any of the link's points travels per unit of joint motion.
+            double &reach = scratch.baseReach[e * robot_->dof() + joint];
+            if (!(reach >= 0.0))
+            {
+                reach = translate ? 1.0 : 0.0;
+                for (std::uint32_t c = entry.firstCluster; c < entry.firstCluster + entry.clusterCount && !translate;
+                     ++c)
+                    reach = std::max(reach, (base.clusterCentres[c] - point).cross(direction).norm() +
+                                                clusters_[c].radius);
+            }
+            const double needed = reach * maxOffset + 2.0 * kSweepSlack;
+            const double atBase = baseDistance(e, joint, needed, self, scratch);
+            if (atBase >= needed)
+                continue;  // free all along the motion
+            // A certificate: the link is free within halfWidth of the offset it was measured at.
+            auto halfWidth = [reach](double distance)
+            { return reach > 0.0 ? (distance - kSweepSlack) / reach : (distance > kSweepSlack ? kInfinity : -1.0); };
+            const double baseHalfWidth = halfWidth(atBase);
+            scratch.certificateAt.clear();
+            scratch.certificateRadius.clear();
+            for (std::size_t i = 0; i < first; ++i)
+            {
+                const double offset = offsets[i];
+                if (std::abs(offset) < baseHalfWidth)
+                    continue;
+                bool certified = false;
+                for (std::size_t k = 0; k < scratch.certificateAt.size() && !certified; ++k)
+                    certified = std::abs(offset - scratch.certificateAt[k]) < scratch.certificateRadius[k];
+                if (certified)
+                    continue;
+
+                // Place the link at this sample: turned (or shifted) about the joint axis from the base.
+                Eigen::Matrix3d &turn = scratch.sweepTurns[i];
+                if (!translate && !scratch.sweepTurnReady[i])
+                {
+                    // Rodrigues: c I + s [u]x + (1 - c) u u^T.
+                    const double c = std::cos(offset), s = std::sin(offset), t = 1.0 - c;
+                    const double ux = direction.x(), uy = direction.y(), uz = direction.z();
+                    turn << c + t * ux * ux, t * ux * uy - s * uz, t * ux * uz + s * uy,
+                            t * uy * ux + s * uz, c + t * uy * uy, t * uy * uz - s * ux,
+                            t * uz * ux - s * uy, t * uz * uy + s * ux, c + t * uz * uz;
+                    scratch.sweepTurnReady[i] = 1;
+                }
+                auto place = [&](const Eigen::Vector3d &p) -> Eigen::Vector3d
+                {
+                    if (translate)
+                        return p + offset * direction;
+                    return point + turn * (p - point);
+                };
+                const Eigen::Vector3d bound = place(base.boundCentres[e]);
+                for (std::uint32_t c = entry.firstCluster; c < entry.firstCluster + entry.clusterCount; ++c)
+                    scratch.sweepClusters[c] = place(base.clusterCentres[c]);
+                for (std::uint32_t k = entry.firstSphere; k < entry.firstSphere + entry.sphereCount; ++k)
+                    scratch.sweepSpheres[k] = place(base.sphereCentres[k]);
+
+                // Enough to certify the farthest sample from here, no more: a small cap prunes most pairs.
+                const double cap = reach * std::max(offset - lowest, highest - offset) + 2.0 * kSweepSlack;
+                const double distance = sweepDistance(e, bound, scratch.sweepClusters.data(),
+                                                      scratch.sweepSpheres.data(), cap, true, selfJoint, scratch);
+                if (distance <= 0.0)
+                {
+                    first = i;
+                    break;
+                }
+                scratch.certificateAt.push_back(offset);
+                scratch.certificateRadius.push_back(halfWidth(distance));
+            }
+        }
+        return first;
     }
 }  // namespace burstar

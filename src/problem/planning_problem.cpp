@@ -13,6 +13,7 @@
 
 #include "burstar/error.h"
 #include "burstar/problem/joint_box_goal.h"
+#include "burstar/problem/joint_motion_validator.h"
 #include "burstar/robot/urdf_loader.h"
 
 namespace ob = ompl::base;
@@ -156,6 +157,8 @@ namespace burstar
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
         auto checker = std::make_shared<ClearanceValidityChecker>(si, robot, scene, options.checker);
         setup->setStateValidityChecker(checker);
+        // DiscreteMotionValidator's answers without its allocations, and single-joint edges checked by sweeps.
+        si->setMotionValidator(std::make_shared<JointMotionValidator>(si));
         si->setStateValidityCheckingResolution(options.edgeResolution / si->getMaximumExtent());
 
         const JointVectorMap &map = checker->jointMap();

@@ -22,6 +22,8 @@ namespace burstar
         heapKeys_.clear();
         incons_.clear();
         expansionOrder_.clear();
+        rekey_ = Rekey::Done;
+        rekeyCursor_ = 0;
         const StateId start = graph_.startState();
         node(start).g = 0.0;
         heapPush(start);
@@ -129,19 +131,45 @@ namespace burstar
         return top;
     }
 
-    void ARAStar::heapRebuild()
+    bool ARAStar::continueRekey(const std::function<bool()> &stop)
     {
-        for (std::size_t i = 0; i < heap_.size(); ++i)
+        // A poll costs about as much as re-keying a few states; a block of them takes well under a millisecond.
+        constexpr std::size_t kBlock = 4096;
+        if (rekey_ == Rekey::Keys)
         {
-            heapKeys_[i] = key(heap_[i]);
-            nodes_[heap_[i]].heapIndex = std::uint32_t(i);
+            while (rekeyCursor_ < heap_.size())
+            {
+                const std::size_t end = std::min(heap_.size(), rekeyCursor_ + kBlock);
+                for (; rekeyCursor_ < end; ++rekeyCursor_)
+                {
+                    heapKeys_[rekeyCursor_] = key(heap_[rekeyCursor_]);
+                    nodes_[heap_[rekeyCursor_]].heapIndex = std::uint32_t(rekeyCursor_);
+                }
+                if (rekeyCursor_ < heap_.size() && stop())
+                    return false;
+            }
+            rekey_ = Rekey::Heapify;
+            rekeyCursor_ = heap_.size() / 2;
         }
-        for (std::size_t i = heap_.size() / 2; i-- > 0;)
-            heapSiftDown(std::uint32_t(i));
+        if (rekey_ == Rekey::Heapify)
+        {
+            while (rekeyCursor_ > 0)
+            {
+                const std::size_t end = rekeyCursor_ > kBlock ? rekeyCursor_ - kBlock : 0;
+                while (rekeyCursor_ > end)
+                    heapSiftDown(std::uint32_t(--rekeyCursor_));
+                if (rekeyCursor_ > 0 && stop())
+                    return false;
+            }
+            rekey_ = Rekey::Done;
+        }
+        return true;
     }
 
     ARAStar::Outcome ARAStar::search(const std::function<bool()> &stop)
     {
+        if (rekey_ != Rekey::Done && !continueRekey(stop))
+            return Outcome::Interrupted;
         const StateId goal = graph_.goalState();
         for (;;)
         {
@@ -220,7 +248,8 @@ namespace burstar
             }
         }
         incons_.clear();
-        heapRebuild();
+        rekey_ = Rekey::Keys;
+        rekeyCursor_ = 0;
     }
 
     std::vector<StateId> ARAStar::path() const

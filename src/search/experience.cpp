@@ -150,9 +150,12 @@ namespace burstar
                 return {};
             }
 
-            void shortcut(std::vector<std::vector<double>> &path, std::size_t attempts)
+            // stop is polled between attempts: the motion checks of long segments add up to tens of
+            // milliseconds, and a stop request must not wait for them.
+            void shortcut(std::vector<std::vector<double>> &path, std::size_t attempts,
+                          const std::function<bool()> &stop)
             {
-                for (std::size_t k = 0; k < attempts && path.size() > 2; ++k)
+                for (std::size_t k = 0; k < attempts && path.size() > 2 && !stop(); ++k)
                 {
                     std::uniform_int_distribution<std::size_t> pick(0, path.size() - 1);
                     std::size_t i = pick(rng_), j = pick(rng_);
@@ -196,7 +199,7 @@ namespace burstar
     {
         GuidePlanner planner(si, map, seed);
         std::vector<std::vector<double>> path = planner.solve(start, goal, stop, maxExtensions);
-        planner.shortcut(path, 100);
+        planner.shortcut(path, 100, stop);
         return path;
     }
 

@@ -1,8 +1,10 @@
 #include "burstar/search/joint_lattice_graph.h"
 
 #include <cmath>
+#include <typeinfo>
 
 #include <boost/math/constants/constants.hpp>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 namespace ob = ompl::base;
 
@@ -25,6 +27,12 @@ namespace burstar
                                          SuccessorGenerator &generator)
       : si_(std::move(si)), map_(map), generator_(generator), from_(si_->allocState()), to_(si_->allocState())
     {
+        // In a plain RealVectorStateSpace the state is the joint vector: edges copy values instead of mapping.
+        if (typeid(*si_->getStateSpace()) == typeid(ob::RealVectorStateSpace))
+        {
+            fromValues_ = from_->as<ob::RealVectorStateSpace::StateType>()->values;
+            toValues_ = to_->as<ob::RealVectorStateSpace::StateType>()->values;
+        }
     }
 
     JointLatticeGraph::~JointLatticeGraph()
@@ -141,8 +149,16 @@ namespace burstar
     bool JointLatticeGraph::motionValid(const double *from, const double *to)
     {
         ++edgeChecks_;
-        map_.fromVector(from, from_);
-        map_.fromVector(to, to_);
+        if (fromValues_)
+        {
+            std::copy(from, from + lattice_.dimension(), fromValues_);
+            std::copy(to, to + lattice_.dimension(), toValues_);
+        }
+        else
+        {
+            map_.fromVector(from, from_);
+            map_.fromVector(to, to_);
+        }
         return si_->checkMotion(from_, to_);
     }
 
@@ -152,8 +168,10 @@ namespace burstar
         const unsigned forward = 2 * move.joint + (move.steps > 0 ? 0 : 1);
         if (cacheable)
         {
+            // Grown a little ahead, not doubled: clearing the new half of a doubled array of millions of states
+            // would stall the search.
             if (primitiveKnown_.size() < lattice_.size())
-                primitiveKnown_.resize(2 * lattice_.size(), 0);
+                primitiveKnown_.resize(lattice_.size() + lattice_.size() / 8 + 1024, 0);
             const std::uint64_t known = primitiveKnown_[from] >> (2 * forward) & 3u;
             if (known)
                 return known == 1;
@@ -184,7 +202,7 @@ namespace burstar
             return;
         const std::size_t targets = targets_.size();
         if (connection_.size() < lattice_.size() * targets)
-            connection_.resize(2 * lattice_.size() * targets, kUntried);
+            connection_.resize((lattice_.size() + lattice_.size() / 8 + 1024) * targets, kUntried);
         for (std::size_t t = 0; t < targets; ++t)
         {
             std::uint8_t &known = connection_[std::size_t(state) * targets + t];

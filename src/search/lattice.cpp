@@ -1,6 +1,9 @@
 #include "burstar/search/lattice.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <new>
+#include <utility>
 #include <stdexcept>
 
 #include <boost/math/constants/constants.hpp>
@@ -45,7 +48,10 @@ namespace burstar
         cells_.clear();
         values_.clear();
         onGrid_.clear();
-        table_.assign(1024, kNoState);
+        table_ = Slots(1024);
+        oldTable_ = Slots();
+        migrated_ = 0;
+        migrationEnd_ = 0;
         scratchCell_.assign(dimension_, 0);
         bool created = false;
         findOrInsert(scratchCell_.data(), &created);
@@ -63,37 +69,92 @@ namespace burstar
         return h;
     }
 
-    void JointLattice::growTable()
+    JointLattice::Slots::Slots(std::size_t count)
+      : slot_(static_cast<StateId *>(std::calloc(count, sizeof(StateId)))), count_(count)
     {
-        std::vector<StateId> bigger(table_.size() * 2, kNoState);
-        const std::size_t mask = bigger.size() - 1;
-        for (StateId id = 0; id < size_; ++id)
-        {
-            if (!onGrid_[id])
-                continue;
-            std::size_t slot = hash(cell(id)) & mask;
-            while (bigger[slot] != kNoState)
-                slot = (slot + 1) & mask;
-            bigger[slot] = id;
-        }
-        table_.swap(bigger);
+        if (!slot_)
+            throw std::bad_alloc();
     }
 
-    StateId JointLattice::findOrInsert(const std::int32_t *key, bool *created)
+    JointLattice::Slots::~Slots()
     {
-        const std::size_t mask = table_.size() - 1;
+        std::free(slot_);
+    }
+
+    JointLattice::Slots::Slots(Slots &&other) noexcept
+    {
+        *this = std::move(other);
+    }
+
+    JointLattice::Slots &JointLattice::Slots::operator=(Slots &&other) noexcept
+    {
+        std::swap(slot_, other.slot_);
+        std::swap(count_, other.count_);
+        return *this;
+    }
+
+    StateId JointLattice::find(const Slots &slots, const std::int32_t *key, std::size_t *emptySlot) const
+    {
+        const std::size_t mask = slots.count() - 1;
         std::size_t slot = hash(key) & mask;
-        for (; table_[slot] != kNoState; slot = (slot + 1) & mask)
+        for (; slots[slot] != 0; slot = (slot + 1) & mask)
         {
-            const std::int32_t *stored = cell(table_[slot]);
+            const StateId id = slots[slot] - 1;
+            const std::int32_t *stored = cell(id);
             std::size_t j = 0;
             while (j < dimension_ && stored[j] == key[j])
                 ++j;
             if (j == dimension_)
-            {
-                *created = false;
-                return table_[slot];
-            }
+                return id;
+        }
+        if (emptySlot)
+            *emptySlot = slot;
+        return kNoState;
+    }
+
+    void JointLattice::place(StateId id)
+    {
+        const std::size_t mask = table_.count() - 1;
+        std::size_t slot = hash(cell(id)) & mask;
+        while (table_[slot] != 0)
+            slot = (slot + 1) & mask;
+        table_[slot] = id + 1;
+    }
+
+    // Rehashing millions of states at once would stall the search for a quarter of a second: the new table
+    // takes them over a few per insertion instead, long before it is full in its turn.
+    void JointLattice::startGrowth()
+    {
+        while (oldTable_.count() != 0)
+            migrateSome();
+        oldTable_ = std::move(table_);
+        table_ = Slots(2 * oldTable_.count());
+        migrated_ = 0;
+        migrationEnd_ = StateId(size_);
+    }
+
+    void JointLattice::migrateSome()
+    {
+        if (oldTable_.count() == 0)
+            return;
+        for (int moved = 0; moved < 4 && migrated_ < migrationEnd_; ++moved, ++migrated_)
+            if (onGrid_[migrated_])
+                place(migrated_);
+        if (migrated_ == migrationEnd_)
+            oldTable_ = Slots();
+    }
+
+    StateId JointLattice::findOrInsert(const std::int32_t *key, bool *created)
+    {
+        migrateSome();
+        std::size_t slot = 0;
+        StateId found = find(table_, key, &slot);
+        if (found == kNoState && oldTable_.count() != 0)
+            found = find(oldTable_, key, nullptr);
+        if (found != kNoState)
+        {
+            *created = false;
+            return found;
         }
         const auto id = StateId(size_++);
         cells_.insert(cells_.end(), key, key + dimension_);
@@ -105,9 +166,9 @@ namespace burstar
             values_.push_back(v);
         }
         onGrid_.push_back(1);
-        table_[slot] = id;
-        if (2 * size_ > table_.size())
-            growTable();
+        table_[slot] = id + 1;
+        if (2 * size_ > table_.count())
+            startGrowth();
         *created = true;
         return id;
     }
@@ -150,6 +211,6 @@ namespace burstar
         if (size_ == 0)
             return 0.0;
         const double perState = double(dimension_) * (sizeof(std::int32_t) + sizeof(double)) + sizeof(char);
-        return perState + double(table_.size() * sizeof(StateId)) / double(size_);
+        return perState + double((table_.count() + oldTable_.count()) * sizeof(StateId)) / double(size_);
     }
 }  // namespace burstar

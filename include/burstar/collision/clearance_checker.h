@@ -43,15 +43,29 @@ namespace burstar
         // +inf without obstacles. Self-collision does not enter the clearance.
         bool isValid(const ompl::base::State *state) const override;
         bool isValid(const ompl::base::State *state, double &dist) const override;
+        /// isValid, answered from memory when the state equals the last one this thread found valid: for the
+        /// end state of motions checked again and again (a goal connection at every expansion). Counted as a
+        /// check all the same.
+        bool isValidRemembered(const ompl::base::State *state) const;
         double clearance(const ompl::base::State *state) const override;
 
         // The clearance extension. After an early stop, validity is still exact (a contact check finishes the
-        // query), links not finished and selfClearance read 0, which no caller can over-trust.
+        // query), links not finished and selfClearance read 0 and the radii +inf, which no caller can over-trust.
         bool computeClearance(const ompl::base::State *state, ClearanceReport &report,
                               double stopBelow = -std::numeric_limits<double>::infinity()) const override;
 
         // The same on joint vectors in chain order (no bounds check).
         bool isCollisionFree(const double *q) const;
+
+        /// For motion validators: the states of a motion along one joint, q with that joint set to values[0],
+        /// values[1], ... in turn (all within bounds), checked in that order as isValid would check them.
+        /// Returns the index of the first invalid state, count when all are valid, and counts the states up to
+        /// it as collision checks, as isValid would. The answers are isValid's, but most states are decided by
+        /// distance bounds instead of being placed (CollisionWorld::firstSweepContact). Only where
+        /// canCheckAlongJoint(joint).
+        std::size_t firstInvalidAlongJoint(const double *q, std::size_t joint, const double *values,
+                                           std::size_t count) const;
+        bool canCheckAlongJoint(std::size_t joint) const;
         bool computeClearance(const double *q, ClearanceReport &report,
                               double stopBelow = -std::numeric_limits<double>::infinity()) const;
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -18,17 +19,54 @@ namespace fcl
 
 namespace burstar
 {
-    /// Working memory of one thread's queries: link poses and world sphere centres of the last prepare(),
-    /// and the hints that order the next query. Sized on first use and reused, so queries allocate nothing.
-    struct CollisionScratch
+    /// World positions of the robot's geometry at one configuration, and what they were computed from, so
+    /// that the next configuration recomputes only the links below the first joint that changed.
+    struct RobotGeometry
     {
         std::vector<Eigen::Isometry3d> poses;        ///< world pose of every robot link
         std::vector<Eigen::Vector3d> sphereCentres;  ///< world centre of every robot sphere
         std::vector<Eigen::Vector3d> boundCentres;   ///< world centre of every geometric link's bounding sphere
         std::vector<Eigen::Vector3d> clusterCentres; ///< world centre of every sphere cluster's bounding sphere
+        /// Per geometric link: its cluster and sphere centres are up to date. A contact check fills them only
+        /// for the links whose bounding sphere comes near something.
+        std::vector<char> centresReady;
+        std::vector<double> jointValues;             ///< what poses were computed for; NaN: unknown
+        std::vector<double> cosine, sine;            ///< of jointValues, per joint
+    };
+
+    /// Working memory of one thread's queries: the geometry of the last prepare(), the hints that order the
+    /// next query, and what single-joint sweeps reuse. Sized on first use and reused, so queries allocate
+    /// nothing.
+    struct CollisionScratch
+    {
+        RobotGeometry geometry;                      ///< the configuration of the last prepare()
+        /// Configurations placed before, kept so that a query near one of them recomputes little (a goal
+        /// connection's samples from neighbouring states differ in one joint).
+        std::array<RobotGeometry, 2> spares;
         std::vector<std::int32_t> nearestObstacle;   ///< per geometric link: the nearest obstacle last time
         std::int32_t nearestLink{0};                 ///< the geometric link nearest to the world last time
-        std::uint64_t owner{0};                      ///< id of the world the hints belong to
+        std::uint64_t owner{0};                      ///< id of the world everything here belongs to
+
+        /// The start of the last single-joint sweep, and per geometric link its distance to the world there:
+        /// consecutive edges out of one lattice state share them.
+        RobotGeometry sweepBase;
+        std::vector<double> baseDistance;            ///< exact when below baseDistanceCap, else only >= it
+        std::vector<double> baseDistanceCap;
+        std::vector<double> basePairDistance;        ///< per self pair, remembered like baseDistance
+        std::vector<double> basePairCap;
+        std::vector<double> baseReach;               ///< per link and joint, how far it moves per radian; < 0 unknown
+        std::vector<char> baseUnmovedState;          ///< per joint: what it does not move, 0 unknown, 1 free, 2 touching
+        // Per-sweep work arrays.
+        std::vector<Eigen::Vector3d> sweepBound, sweepClusters, sweepSpheres;
+        std::vector<double> sweepOffsets;            ///< per sample, the joint's motion from the base
+        std::vector<Eigen::Matrix3d> sweepTurns;     ///< per sample, the rotation about the joint axis
+        std::vector<char> sweepTurnReady;
+        std::vector<double> certificateAt, certificateRadius;  ///< one link's: offset and half width, radians
+
+        /// A state the checker found valid last, for end states checked again and again (goal connections);
+        /// keyed by the world that answered.
+        std::vector<double> rememberedValid;
+        std::uint64_t rememberedWorld{0};
     };
 
     /// A robot and the obstacles of a scene, laid out for fast distance queries.
@@ -62,6 +100,9 @@ namespace burstar
             double *linkDistance{nullptr};
             Eigen::Vector3d *nearestOnRobot{nullptr};
             Eigen::Vector3d *nearestOnWorld{nullptr};
+            /// After an early stop, also find out whether the robot touches the world (distance 0 then),
+            /// checking only the links the query did not finish.
+            bool contactAfterStop{false};
         };
 
         struct DistanceOutcome
@@ -80,8 +121,13 @@ namespace burstar
         CollisionWorld &operator=(const CollisionWorld &) = delete;
 
         /// Forward kinematics of q (dof() values) and the world positions of the robot's geometry. Every query
-        /// below reads the scratch filled here, by this world (checked by assert).
+        /// below reads the scratch filled here, by this world (checked by assert). Only the links below the
+        /// first joint whose value differs from the last prepared configuration are recomputed.
         void prepare(const double *q, CollisionScratch &scratch) const;
+
+        /// prepare(), worldContact() and, when self is set, selfContact() in one, placing only the geometry
+        /// that comes near something: the state check.
+        bool contact(const double *q, CollisionScratch &scratch, bool self) const;
 
         /// Minimum distance between robot and world; see DistanceQuery for the per-link profile.
         DistanceOutcome worldDistance(CollisionScratch &scratch, const DistanceQuery &query) const;
@@ -95,10 +141,30 @@ namespace burstar
         double selfDistance(const CollisionScratch &scratch, double *perJoint = nullptr) const;
 
         /// True when some self-collision pair is in contact; returns at the first one.
-        bool selfContact(const CollisionScratch &scratch) const;
+        bool selfContact(CollisionScratch &scratch) const;
+
+        /// RobotModel::enclosingRadii at the prepared configuration, from the world positions already computed.
+        void enclosingRadii(const CollisionScratch &scratch, double *jointRadii, double *linkRadii) const;
+
+        /// A motion of one joint from the configuration `from`: the joint takes values[0], values[1], ... in
+        /// turn while the others keep their values. Returns the index of the first of these configurations at
+        /// which the robot touches the world, or itself when self is set (as contact() would find); count
+        /// when none does.
+        ///
+        /// The answer is the configuration-by-configuration check's, but most configurations are never placed.
+        /// What the joint does not move is checked once, at `from`. A link the joint moves is, at every angle
+        /// within its distance (to all it can touch) divided by how far it moves per radian, free: distances at
+        /// `from` and at the configurations that must be placed decide the others (conservative advancement).
+        /// Consecutive motions from the same `from` share its distances. Only for joints that canSweep().
+        std::size_t firstSweepContact(const double *from, std::size_t joint, const double *values, std::size_t count,
+                                      bool self, CollisionScratch &scratch) const;
+        /// True when the robot is made of spheres only (and the world is not fclOnly).
+        bool canSweep(std::size_t joint) const { return canSweep_[joint] != 0; }
 
         const RobotModel &robot() const { return *robot_; }
         const Options &options() const { return options_; }
+        /// Unique per world (unlike its address): what a thread's remembered answers are keyed by.
+        std::uint64_t id() const { return id_; }
         std::size_t obstacleCount() const { return obstacles_.size(); }
         std::size_t selfPairCount() const { return selfPairs_.size(); }
         /// Robot-world pairs that are checked; those among them that FCL computes iteratively (GJK), whose
@@ -175,6 +241,8 @@ namespace burstar
             std::uint32_t firstSolid, solidCount;
             Eigen::Vector3d boundCentre;  // in the link frame: a sphere containing all of the link's geometry
             double boundRadius;
+            double commonRadius;          // the radius all of its spheres share, or -1
+            std::uint32_t firstFarthest, farthestCount;  // into farthestCandidates_
             std::vector<std::int32_t> boxes, spheres, cylinders;  // typed indices
             std::vector<std::int32_t> obstacles;                  // global indices, for the FCL pairs
         };
@@ -183,10 +251,38 @@ namespace burstar
             std::int32_t a, b;  // LinkEntry indices
             std::uint32_t firstJoint, jointCount;  // into selfPairJoints_: the joints that change the pair's pose
         };
+        // A link of the kinematic chain, laid out for forward kinematics.
+        enum class Motion : std::uint8_t
+        {
+            Fixed,
+            RotateZ,     // revolute about +z or -z, the common case: two columns mix
+            Rotate,      // revolute about another axis
+            Translate
+        };
+        struct ChainLink
+        {
+            std::int32_t parent;
+            std::int32_t joint;
+            Motion motion;
+            double axisSign;  // RotateZ: +1 or -1
+            Eigen::Vector3d axis;
+            Eigen::Matrix3d originRotation;
+            Eigen::Vector3d originTranslation;
+        };
         struct Nearest;
         struct Part;
+        struct SweepFrame;
 
-        Part part(const CollisionScratch &scratch, const LinkEntry &entry, std::uint32_t k) const;
+        // Forward kinematics from the first joint whose value changed; returns the first geometric link entry
+        // whose geometry moved (links_.size() when nothing changed).
+        std::size_t updateKinematics(const double *q, RobotGeometry &geometry) const;
+        void placeCentres(RobotGeometry &geometry, std::size_t index) const;
+        // The first robot link whose pose differs between the geometry's configuration and q.
+        std::size_t firstChangedLink(const RobotGeometry &geometry, const double *q) const;
+        // Makes scratch.geometry the kept configuration (a spare or, when allowed, the sweep base) nearest to q.
+        void takeNearestGeometry(const double *q, CollisionScratch &scratch, bool sweepBaseToo) const;
+        void resizeGeometry(RobotGeometry &geometry) const;
+        Part part(const RobotGeometry &geometry, const LinkEntry &entry, std::uint32_t k) const;
         double obstacleLowerBound(const Eigen::Vector3d &centre, double radius, std::int32_t obstacle) const;
         Eigen::Vector3d closestObstaclePoint(const Eigen::Vector3d &point, std::int32_t obstacle) const;
         // Both return true when they stopped before checking every pair (contact or below stopBelow).
@@ -196,8 +292,27 @@ namespace burstar
                              Nearest &nearest) const;
         bool linkContact(CollisionScratch &scratch, std::size_t index) const;
         double pairDistance(const CollisionScratch &scratch, const SelfPair &pair, double threshold) const;
-        bool pairContact(const CollisionScratch &scratch, const SelfPair &pair) const;
+        bool pairContact(CollisionScratch &scratch, const SelfPair &pair) const;
         void resizeScratch(CollisionScratch &scratch) const;
+        // The sweep's distance of one sphere link, placed by the given centres (indexed like the world's
+        // clusters and spheres), to the world when world is set and to its self partners that selfJoint does not
+        // move (at the sweep base) when selfJoint is not null. Values at or above cap only say "at least cap".
+        double sweepDistance(std::size_t index, const Eigen::Vector3d &bound, const Eigen::Vector3d *clusters,
+                             const Eigen::Vector3d *spheres, double cap, bool world, const std::size_t *selfJoint,
+                             const CollisionScratch &scratch) const;
+        // The same at the sweep base (with the self partners that joint does not move when self is set),
+        // remembered between sweeps from the same base.
+        double baseDistance(std::size_t index, std::size_t joint, double cap, bool self,
+                            CollisionScratch &scratch) const;
+        // True when the geometry's configuration differs from q in that joint at most.
+        bool sweepBaseServes(const RobotGeometry &geometry, const double *q, std::size_t joint) const;
+        double basePairDistance(std::size_t pair, double cap, CollisionScratch &scratch) const;
+        // The smallest of best and the sphere-sphere distances between two sphere links, each placed by its own
+        // centres; returns at contact (0).
+        double spherePairDistance(std::size_t a, const Eigen::Vector3d &boundA, const Eigen::Vector3d *clustersA,
+                                  const Eigen::Vector3d *spheresA, std::size_t b, const Eigen::Vector3d &boundB,
+                                  const Eigen::Vector3d *clustersB, const Eigen::Vector3d *spheresB,
+                                  double best) const;
 
         std::shared_ptr<const RobotModel> robot_;
         Options options_;
@@ -214,6 +329,14 @@ namespace burstar
         std::vector<ObstacleEntry> obstacles_;
         std::vector<SelfPair> selfPairs_;
         std::vector<std::uint32_t> selfPairJoints_;
+        std::vector<ChainLink> chain_;              // one per robot link
+        std::vector<std::uint32_t> firstEntryFrom_;  // robot link k -> first LinkEntry whose link is >= k
+        std::vector<std::uint32_t> partnerFirst_;    // LinkEntry -> its self partners in partners_
+        std::vector<std::uint32_t> partners_;       // partner LinkEntry indices
+        std::vector<std::uint32_t> partnerPairs_;   // and the SelfPair each forms with its link
+        std::vector<char> canSweep_;                // per joint
+        std::vector<std::uint32_t> farthestCandidates_;  // per LinkEntry: the spheres the enclosing radii look at
+        bool spheresOnly_{true};                    // no robot link carries a box or cylinder
         std::size_t worldPairCount_{0};
         std::size_t gjkPairCount_{0};
     };

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "burstar/search/search_graph.h"
+#include "burstar/search/grow_array.h"
 
 namespace burstar
 {
@@ -48,14 +49,16 @@ namespace burstar
         void reset(const Options &options);
 
         /// Runs the current iteration until it improves the solution, exhausts OPEN, or stop() returns true.
-        /// stop is polled once before every expansion.
+        /// stop is polled once before every expansion, and every few thousand states while OPEN is re-keyed.
         Outcome search(const std::function<bool()> &stop);
 
         /// Uses another heuristic from the next iteration on (call before nextIteration()); the g-values found so
         /// far stay, as they are costs of real paths.
         void replaceHeuristic(Heuristic &heuristic);
 
-        /// Lowers eps by one step (not below the final value) and prepares the next iteration.
+        /// Lowers eps by one step (not below the final value) and prepares the next iteration. The re-keying of
+        /// OPEN this needs (every key changes with eps) is done by the next search(), which polls stop while it
+        /// runs: with millions of states in OPEN it takes tens of milliseconds, too long to hold up a stop.
         void nextIteration();
 
         double epsilon() const { return epsilon_; }
@@ -102,7 +105,16 @@ namespace burstar
         void heapSiftUp(std::uint32_t index);
         void heapSiftDown(std::uint32_t index);
         StateId heapPop();
-        void heapRebuild();
+        /// Goes on with the re-keying nextIteration() asked for: the new keys, then Floyd's heap construction,
+        /// polling stop between blocks of states. False when stopped before the end; the next call resumes.
+        bool continueRekey(const std::function<bool()> &stop);
+
+        enum class Rekey
+        {
+            Done,
+            Keys,     ///< keys of heap_[rekeyCursor_ ..] still to compute
+            Heapify,  ///< heap positions below rekeyCursor_ still to sift down
+        };
 
         SearchGraph &graph_;
         Heuristic *heuristic_;
@@ -113,12 +125,15 @@ namespace burstar
         std::uint32_t iteration_{1};
         std::uint64_t expansions_{0};
         std::uint64_t iterations_{0};
-        std::vector<Node> nodes_;
-        std::vector<StateId> heap_;
-        std::vector<Key> heapKeys_;  ///< parallel to heap_, so that sifting reads contiguous keys
-        std::vector<StateId> incons_;
+        // Per-state arrays grow without copying (GrowArray): a copy of this size would stall the search.
+        GrowArray<Node> nodes_;
+        GrowArray<StateId> heap_;
+        GrowArray<Key> heapKeys_;  ///< parallel to heap_, so that sifting reads contiguous keys
+        GrowArray<StateId> incons_;
         std::vector<Successor> successors_;
         std::vector<StateId> expansionOrder_;
         bool recordExpansions_{false};
+        Rekey rekey_{Rekey::Done};
+        std::size_t rekeyCursor_{0};
     };
 }  // namespace burstar

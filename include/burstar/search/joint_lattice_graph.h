@@ -95,15 +95,17 @@ namespace burstar
         std::function<bool(const double *)> inGoalRegion_;
         /// Per state and goal target, 0 = not tried, 1 = valid, 2 = blocked: a state is expanded again in
         /// later ARA* iterations, and its goal connection need not be checked again.
-        std::vector<std::uint8_t> connection_;
+        GrowArray<std::uint8_t> connection_;
         /// Per state, two bits per single-cell move (+j0, -j0, +j1, ...): known valid, known blocked. A move
         /// checked from one end is known at the other end too, and states are expanded again in later
         /// iterations. Only for up to 32 joints.
-        std::vector<std::uint64_t> primitiveKnown_;
+        GrowArray<std::uint64_t> primitiveKnown_;
         std::vector<double> degreeSpacing_;  ///< EdgeCost::AuthorsL1 cell size per joint
         std::vector<Move> moves_;
         ompl::base::State *from_;
         ompl::base::State *to_;
+        double *fromValues_{nullptr};  ///< from_'s and to_'s values when the space is a plain RealVectorStateSpace
+        double *toValues_{nullptr};
         std::vector<double> prefixEnd_;
         std::uint64_t edgeChecks_{0};
     };

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "burstar/search/types.h"
+#include "burstar/search/grow_array.h"
 
 namespace burstar
 {
@@ -13,7 +14,9 @@ namespace burstar
     /// around takes the largest spacing <= resolution that divides the turn evenly, so that its grid closes.
     ///
     /// Storage is flat (cells and joint values in contiguous arrays) with an open-addressing hash from cells
-    /// to ids: inserting a state costs no allocation beyond amortised growth of those arrays.
+    /// to ids: inserting a state costs no allocation beyond amortised growth of those arrays. Neither growth
+    /// stalls an insertion: the arrays grow by remapping (GrowArray) and a full hash table moves its states to
+    /// its successor a few per insertion.
     class JointLattice
     {
     public:
@@ -50,9 +53,34 @@ namespace burstar
         double bytesPerState() const;
 
     private:
+        /// Hash slots holding id + 1, 0 when empty, from calloc: a new table costs nothing to clear, its pages
+        /// stay the system's zero pages until written. The count is a power of two.
+        class Slots
+        {
+        public:
+            Slots() = default;
+            explicit Slots(std::size_t count);
+            ~Slots();
+            Slots(Slots &&other) noexcept;
+            Slots &operator=(Slots &&other) noexcept;
+            Slots(const Slots &) = delete;
+            Slots &operator=(const Slots &) = delete;
+            std::size_t count() const { return count_; }
+            StateId &operator[](std::size_t i) { return slot_[i]; }
+            StateId operator[](std::size_t i) const { return slot_[i]; }
+
+        private:
+            StateId *slot_{nullptr};
+            std::size_t count_{0};
+        };
+
         StateId findOrInsert(const std::int32_t *cell, bool *created);
         std::uint64_t hash(const std::int32_t *cell) const;
-        void growTable();
+        /// The state with this cell in slots, or kNoState and (emptySlot) where it would go.
+        StateId find(const Slots &slots, const std::int32_t *cell, std::size_t *emptySlot) const;
+        void place(StateId id);
+        void startGrowth();
+        void migrateSome();
 
         Joints joints_;
         std::size_t dimension_{0};
@@ -62,10 +90,14 @@ namespace burstar
         std::vector<std::int32_t> cellsPerTurn_;  ///< wrapping joints only, else 0
         std::vector<std::int32_t> minCell_;       ///< cell range inside the limits, non-wrapping joints
         std::vector<std::int32_t> maxCell_;
-        std::vector<std::int32_t> cells_;
-        std::vector<double> values_;
-        std::vector<char> onGrid_;
-        std::vector<StateId> table_;  ///< hash slots, kNoState when empty; size is a power of two
+        // Per-state arrays grow without copying (GrowArray): a copy of this size would stall the search.
+        GrowArray<std::int32_t> cells_;
+        GrowArray<double> values_;
+        GrowArray<char> onGrid_;
+        Slots table_;
+        Slots oldTable_;           ///< while growing: the table before, whose states move to table_
+        StateId migrated_{0};      ///< states below this have moved (or are not on the grid)
+        StateId migrationEnd_{0};  ///< the states of oldTable_ are those below this
         std::vector<std::int32_t> scratchCell_;
     };
 }  // namespace burstar
