@@ -10,6 +10,23 @@ endif()
 
 option(BURSTAR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BURSTAR_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(BURSTAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
+option(BURSTAR_FUZZ "Build the libFuzzer targets of fuzz/; clang only, implies BURSTAR_SANITIZE (scripts/fuzz.sh)" OFF)
+
+# Set before any target, so that every target of the tree (library, tool, tests, fuzz targets) is instrumented.
+if(BURSTAR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BURSTAR_FUZZ needs clang for libFuzzer, e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  set(BURSTAR_SANITIZE ON)
+  # Coverage feedback for the fuzzer from the library too, not only from the fuzz targets' own code.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(BURSTAR_SANITIZE)
+  # No recovery: the first finding fails the test or the fuzz run instead of scrolling past.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 
@@ -24,20 +41,25 @@ find_package(Boost REQUIRED COMPONENTS program_options filesystem system seriali
 find_package(Threads REQUIRED)
 find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
 find_library(TINYXML_LIBRARY tinyxml REQUIRED)
+set(BURSTAR_OMPL_TARGET_GLOBAL ON)
+include(${PROJECT_SOURCE_DIR}/cmake/burstar_ompl_target.cmake)
 
 file(GLOB_RECURSE BURSTAR_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/ompl_plugins/*.cpp)
 list(FILTER BURSTAR_SOURCES EXCLUDE REGEX "/src/cli/")
 
-add_library(burstar ${BURSTAR_SOURCES})
+# Shared, so that its private dependencies stay private for applications (and dlopen works on it).
+add_library(burstar SHARED ${BURSTAR_SOURCES})
 add_library(burstar::burstar ALIAS burstar)
+# 0.x makes no ABI promise across minor versions, so the soname carries the minor version too.
+set_target_properties(burstar PROPERTIES VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_include_directories(burstar PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  ${OMPL_INCLUDE_DIRS})
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(burstar PRIVATE ${TINYXML_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(burstar
-  PUBLIC ${OMPL_LIBRARIES} fcl Eigen3::Eigen Boost::filesystem Boost::system Threads::Threads
+  PUBLIC burstar::ompl fcl Eigen3::Eigen Boost::filesystem Boost::system Threads::Threads
   PRIVATE ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp Boost::program_options ${CMAKE_DL_LIBS})
 target_compile_options(burstar PRIVATE -Wall -Wextra)
 target_compile_definitions(burstar PRIVATE TIXML_USE_STL)
@@ -49,6 +71,10 @@ target_link_libraries(burstar_cli PRIVATE burstar burstar_bench Boost::program_o
 target_compile_options(burstar_cli PRIVATE -Wall -Wextra)
 target_compile_definitions(burstar_cli PRIVATE
   BURSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BURSTAR_VERSION="${PROJECT_VERSION}")
+# The installed tool finds the installed library next to it.
+set_target_properties(burstar_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+include(cmake/burstar_install.cmake)
 
 if(BURSTAR_BUILD_TESTS)
   enable_testing()
@@ -56,3 +82,6 @@ if(BURSTAR_BUILD_TESTS)
 endif()
 # bench/ holds the `burstar bench` runner the CLI links (always) and the micro-benchmarks (BURSTAR_BUILD_BENCH).
 add_subdirectory(bench)
+if(BURSTAR_FUZZ)
+  add_subdirectory(fuzz)
+endif()

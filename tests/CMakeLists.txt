@@ -15,3 +15,8 @@ foreach(test_source ${BURSTAR_TEST_SOURCES})
   add_dependencies(${test_name} burstar_cli)
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+# test_registry opens libburstar.so with dlopen, as a plugin host would.
+if(TARGET test_registry)
+  target_link_libraries(test_registry PRIVATE ${CMAKE_DL_LIBS})
+  target_compile_definitions(test_registry PRIVATE BURSTAR_LIBRARY="$<TARGET_FILE:burstar>")
+endif()

@@ -3,6 +3,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
@@ -11,8 +13,10 @@
 #include "burstar/planners/arastar_planner.h"
 #include "burstar/problem/planning_problem.h"
 #include "commands.h"
+#include "endpoint_check.h"
 #include "json.h"
 #include "options.h"
+#include "svg_plot.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -24,6 +28,7 @@ namespace burstar::cli
         const char *const kPlanUsage =
             "usage: burstar plan --robot URDF [--srdf SRDF] --scene SCENE.yaml --request REQUEST.yaml\n"
             "                    [--planner NAME] [--set KEY=VALUE ...] [--time SECONDS] [--json FILE]\n"
+            "                    [--svg FILE]\n"
             "\n"
             "Solves one planning problem and prints a JSON object:\n"
             "  {\"planner\", \"status\", \"solved\", \"first_solution_time\", \"first_solution_expansions\",\n"
@@ -42,6 +47,10 @@ namespace burstar::cli
             "  --set KEY=VALUE   a planner parameter (repeatable), e.g. --set primitive_length=0.14\n"
             "  --time SECONDS    time limit; default: the request's allowed_planning_time, else 10\n"
             "  --json FILE       also write the JSON object to FILE\n"
+            "  --svg FILE        draw the problem and the solution: a top view of the obstacles and of the\n"
+            "                    robot along the path (the x-y projection for robots that are not planar arms);\n"
+            "                    for 2 joints also the C-space with its C-obstacles and the states that\n"
+            "                    LatticeARAstar and BurARAstar expand (two more runs, same --set and --time)\n"
             "  --help            this text\n";
 
         constexpr double kDefaultTime = 10.0;
@@ -76,6 +85,78 @@ namespace burstar::cli
             if (!accepted)
                 throw InputError("command line", "--set " + key, "a valid value, got '" + value + "'" + why);
         }
+
+        // One run of an ARA* planner for a C-space panel of the --svg picture: a problem definition of its own on
+        // the plan's space information, the settings that planner has, the expansions recorded.
+        SearchPicture searchForPicture(const PlanningProblem &problem, const std::string &plannerName,
+                                       const std::string &title, const std::vector<std::string> &settings,
+                                       double timeLimit)
+        {
+            const ob::SpaceInformationPtr &si = problem.setup->getSpaceInformation();
+            const ob::PlannerPtr planner = allocatePlanner(plannerName, si);
+            for (const std::string &setting : settings)
+                if (planner->params().hasParam(setting.substr(0, setting.find('='))))
+                    applySetting(*planner, setting);
+            auto &arastar = dynamic_cast<ARAStarPlanner &>(*planner);
+            arastar.recordExpansions(true);
+            auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+            pdef->addStartState(problem.setup->getProblemDefinition()->getStartState(0));
+            pdef->setGoal(problem.setup->getGoal());
+            planner->setProblemDefinition(pdef);
+            planner->setup();
+
+            SearchPicture search;
+            search.title = title;
+            search.status = planner->solve(timeLimit).asString();
+            search.expanded = arastar.expandedStates();
+            search.totalExpansions = arastar.expansions();
+            search.finalEpsilon = arastar.currentEpsilon();
+            if (pdef->hasExactSolution())
+            {
+                search.firstSolutionExpansions = arastar.firstSolutionExpansions();
+                for (const ob::State *state : pdef->getSolutionPath()->as<og::PathGeometric>()->getStates())
+                    search.path.push_back(problem.checker->jointMap().toVector(state));
+            }
+            else
+                search.firstSolutionExpansions = search.expanded.size();
+            return search;
+        }
+
+        void writePicture(const std::string &file, const PlanningProblem &problem, const Options &options,
+                          const ob::Planner &planner, const std::string &status, double timeLimit)
+        {
+            PlanPicture picture;
+            picture.problem = &problem;
+            std::string settings;
+            for (const std::string &setting : options.all("--set"))
+                settings += " --set " + setting;
+            picture.header.push_back("burstar " BURSTAR_VERSION " plan --svg: robot " + problem.robot->name() + " (" +
+                                     std::to_string(problem.robot->dof()) + " joints), scene " +
+                                     options.get("--scene") + ", request " + options.get("--request"));
+            if (problem.setup->haveExactSolutionPath())
+            {
+                for (const ob::State *state : problem.setup->getSolutionPath().getStates())
+                    picture.path.push_back(problem.checker->jointMap().toVector(state));
+                picture.header.push_back(planner.getName() + ": " + status + ", path of " +
+                                         std::to_string(picture.path.size()) + " states, length " +
+                                         std::to_string(problem.setup->getSolutionPath().length()) + " rad" +
+                                         (settings.empty() ? "" : ";" + settings));
+            }
+            else
+                picture.header.push_back(planner.getName() + ": " + status + ", no path" +
+                                         (settings.empty() ? "" : ";" + settings));
+            if (problem.robot->dof() == 2)
+            {
+                picture.searches.push_back(searchForPicture(problem, "LatticeARAstar",
+                                                            "fixed primitives (LatticeARAstar)",
+                                                            options.all("--set"), timeLimit));
+                picture.searches.push_back(searchForPicture(problem, "BurARAstar", "burs (BurARAstar)",
+                                                            options.all("--set"), timeLimit));
+            }
+            std::ofstream out(file);
+            if (!(out << renderPlanSvg(picture)))
+                throw InputError(file, "", "a writable file for --svg");
+        }
     }  // namespace
 
     int runPlan(int argc, char **argv)
@@ -83,7 +164,7 @@ namespace burstar::cli
         Options options;
         if (!options.parse(argc, argv,
                            {{"--robot"}, {"--srdf"}, {"--scene"}, {"--request"}, {"--planner"},
-                            {"--set", true}, {"--time"}, {"--json"}},
+                            {"--set", true}, {"--time"}, {"--json"}, {"--svg"}},
                            "plan"))
         {
             std::cout << kPlanUsage;
@@ -114,7 +195,17 @@ namespace burstar::cli
         setup.setPlanner(planner);
         setup.setup();
 
-        const ob::PlannerStatus status = setup.solve(timeLimit);
+        // An invalid start or goal is the planner's answer to give (exit 3, "Invalid start" in the JSON), but the
+        // reason is ours to say, in one line, instead of the planners' several.
+        const std::string invalidEndpoint = explainInvalidEndpoints(problem, options.get("--request"));
+        if (!invalidEndpoint.empty())
+        {
+            std::cerr << "burstar plan: " << invalidEndpoint << "\n";
+            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+        }
+        // Polled at every check rather than OMPL's solve(seconds), whose watcher thread looks only every 0.1 s:
+        // the run ends within milliseconds of the limit (docs/results.md, "Time-limit overshoot").
+        const ob::PlannerStatus status = setup.solve(ob::timedPlannerTerminationCondition(timeLimit));
         const bool solved = status == ob::PlannerStatus::EXACT_SOLUTION;
         const auto *arastar = dynamic_cast<const ARAStarPlanner *>(planner.get());
 
@@ -167,6 +258,8 @@ namespace burstar::cli
             if (!(file << text.str() << "\n"))
                 throw InputError(options.get("--json"), "", "a writable file for --json");
         }
+        if (options.has("--svg"))
+            writePicture(options.get("--svg"), problem, options, *planner, status.asString(), timeLimit);
         return solved ? kExitOk : kExitNoSolution;
     }
 }  // namespace burstar::cli
