@@ -154,9 +154,17 @@ namespace burstar::bench
                 if (file.is_relative())
                     file = fs::absolute(fs::path(path_)).parent_path() / file;
                 file = file.lexically_normal();
-                if (!fs::is_regular_file(file))
-                    fail(entry, "an existing file; '" + file.string() + "' does not exist");
-                return file.string();
+                // The error-code overload: the throwing one aborts the tool on a name too long for the system.
+                boost::system::error_code error;
+                const fs::file_status status = fs::status(file, error);
+                if (fs::is_regular_file(status))
+                    return file.string();
+                std::string problem = "does not exist";
+                if (fs::is_directory(status))
+                    problem = "is a directory";
+                else if (error && error != boost::system::errc::no_such_file_or_directory)
+                    problem = "cannot be read (" + error.message() + ")";
+                fail(entry, "an existing file; '" + file.string() + "' " + problem);
             }
 
         private:
@@ -178,6 +186,11 @@ namespace burstar::bench
 
     BenchmarkConfig loadBenchmarkConfig(const std::string &path)
     {
+        // An ifstream opens a directory without complaint and reads nothing: a wrong path would look like an
+        // empty config.
+        boost::system::error_code error;
+        if (fs::is_directory(path, error))
+            throw InputError(path, "", "a readable benchmark config file (this is a directory)");
         std::ifstream in(path);
         if (!in)
             throw InputError(path, "", "a readable benchmark config file");

@@ -8,6 +8,7 @@ packages=(
   libboost-system-dev libboost-serialization-dev
   libyaml-cpp-dev libgtest-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy sqlite3
+  clang-14 libclang-rt-14-dev llvm-14
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -272,6 +272,14 @@ namespace burstar::cli
             return kExitOk;
         }
 
+        // An output directory that cannot be made is the user's to fix (exit 1), found before the first run.
+        boost::system::error_code directoryError;
+        fs::create_directories(options.outputDir, directoryError);
+        if (directoryError || ::access(options.outputDir.c_str(), W_OK) != 0)
+            throw InputError(options.outputDir, "--out",
+                             "a directory that can be created and written" +
+                                 (directoryError ? " (" + directoryError.message() + ")" : std::string()));
+
         options.provenance = provenance();
         options.progress = &std::cerr;
         options.progressIsTerminal = ::isatty(STDERR_FILENO) != 0;

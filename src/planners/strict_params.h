@@ -69,7 +69,8 @@ namespace burstar::planner_params
                                  std::function<bool()> get)
     {
         planner.params().declareParam<std::string>(
-            name, [&planner, name, set](const std::string &text) { set(parseTrueFalse(planner.getName(), name, text)); },
+            name,
+            [&planner, name, set](const std::string &text) { set(parseTrueFalse(planner.getName(), name, text)); },
             [get] { return std::string(get() ? "1" : "0"); });
         planner.params()[name].setRangeSuggestion("0,1");
     }

@@ -6,11 +6,13 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <utility>
 
 #include <boost/math/constants/constants.hpp>
+#include <console_bridge/console.h>
 #include <ompl/util/Console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
@@ -39,6 +41,52 @@ namespace burstar
                    urdfType == urdf::Joint::PRISMATIC;
         }
 
+        /// urdfdom explains why it rejects a document through console_bridge, a few stderr lines per problem; while
+        /// this lives its first error is kept for our one-line message instead, and lesser messages pass through.
+        /// console_bridge's handler is process-wide, hence the lock.
+        class UrdfdomMessages : public console_bridge::OutputHandler
+        {
+        public:
+            UrdfdomMessages() : lock_(mutex()), previous_(console_bridge::getOutputHandler())
+            {
+                console_bridge::useOutputHandler(this);
+            }
+            ~UrdfdomMessages() override
+            {
+                console_bridge::useOutputHandler(previous_);
+            }
+            UrdfdomMessages(const UrdfdomMessages &) = delete;
+            UrdfdomMessages &operator=(const UrdfdomMessages &) = delete;
+
+            void log(const std::string &text, console_bridge::LogLevel level, const char *filename, int line) override
+            {
+                if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+                {
+                    if (previous_)
+                        previous_->log(text, level, filename, line);
+                }
+                else if (firstError_.empty())
+                    firstError_ = text;
+            }
+
+            /// " (urdfdom: ...)" with the first error, or nothing.
+            std::string explanation() const
+            {
+                return firstError_.empty() ? "" : " (urdfdom: " + firstError_ + ")";
+            }
+
+        private:
+            static std::mutex &mutex()
+            {
+                static std::mutex shared;
+                return shared;
+            }
+
+            std::lock_guard<std::mutex> lock_;
+            console_bridge::OutputHandler *previous_;
+            std::string firstError_;
+        };
+
         std::string readFile(const std::string &path)
         {
             std::error_code ignored;
@@ -58,16 +106,22 @@ namespace burstar
         {
         public:
             RobotBuilder(const urdf::ModelInterface &model, std::map<std::string, int> collisionCounts,
-                         const std::string &urdfName, const std::string &srdfName)
-              : model_(model), collisionCounts_(std::move(collisionCounts)), urdfName_(urdfName), srdfName_(srdfName)
+                         std::string urdfdomExplanation, const std::string &urdfName, const std::string &srdfName)
+              : model_(model), collisionCounts_(std::move(collisionCounts)),
+                urdfdomExplanation_(std::move(urdfdomExplanation)), urdfName_(urdfName), srdfName_(srdfName)
             {
             }
 
             std::shared_ptr<const RobotModel> build(const TiXmlElement *srdfRoot)
             {
                 collectLinks(model_.getRoot());
-                for (std::size_t k = 0; k < order_.size(); ++k)
-                    index_[order_[k]->name] = static_cast<int>(k);
+                // urdfdom accepts a joint whose child is its own parent: that link and all below it hang off the
+                // tree, and planning without them would silently ignore part of the robot.
+                for (const auto &entry : model_.links_)
+                    if (!index_.count(entry.first))
+                        throw InputError(urdfName_, quoted("link", entry.first),
+                                         "a link connected to the root link '" + model_.getRoot()->name +
+                                             "' (its parent joints form a loop)");
                 rejectUnsupportedJoints();
 
                 const TiXmlElement *group = srdfRoot ? srdfRoot->FirstChildElement("group") : nullptr;
@@ -105,6 +159,10 @@ namespace burstar
             /// Depth-first preorder: parents first, and the links of one branch stay together.
             void collectLinks(const urdf::LinkConstSharedPtr &link)
             {
+                // urdfdom also accepts a link that is the child of two joints; this walk would then never end.
+                if (!index_.emplace(link->name, static_cast<int>(order_.size())).second)
+                    throw InputError(urdfName_, quoted("link", link->name),
+                                     "the child of one joint only (its joints form a loop)");
                 order_.push_back(link);
                 for (const auto &child : link->child_links)
                     collectLinks(child);
@@ -272,7 +330,8 @@ namespace burstar
                 if (written != collisionCounts_.end() && written->second != static_cast<int>(collisions.size()))
                     throw InputError(urdfName_, field,
                                      "a <geometry> with one sphere, box or cylinder and numeric sizes and origin "
-                                     "(urdfdom could not read one of the link's collision elements)");
+                                     "(urdfdom could not read one of the link's collision elements)" +
+                                         urdfdomExplanation_);
                 std::vector<Shape> shapes;
                 for (const auto &collision : collisions)
                 {
@@ -400,6 +459,7 @@ namespace burstar
 
             const urdf::ModelInterface &model_;
             const std::map<std::string, int> collisionCounts_;  ///< <collision> elements per link in the XML
+            const std::string urdfdomExplanation_;  ///< what urdfdom said about the elements it dropped
             const std::string &urdfName_;
             const std::string &srdfName_;
             std::vector<urdf::LinkConstSharedPtr> order_;
@@ -407,24 +467,87 @@ namespace burstar
             std::set<std::string> chain_;
         };
 
+        /// urdfdom builds its tree from the joints without looking for loops: a link that is its own parent, the
+        /// child of two joints or a ring of links leaves its objects owning each other (leaked even when urdfdom then
+        /// rejects the file) and the tree walks below going round in circles. Refused here, on the XML, first.
+        void rejectJointLoops(const TiXmlElement &robot, const std::string &urdfName)
+        {
+            std::map<std::string, std::pair<std::string, std::string>> parentOf;  // child link -> (joint, parent)
+            for (const TiXmlElement *joint = robot.FirstChildElement("joint"); joint;
+                 joint = joint->NextSiblingElement("joint"))
+            {
+                const TiXmlElement *parent = joint->FirstChildElement("parent");
+                const TiXmlElement *child = joint->FirstChildElement("child");
+                const char *name = joint->Attribute("name");
+                const char *parentLink = parent ? parent->Attribute("link") : nullptr;
+                const char *childLink = child ? child->Attribute("link") : nullptr;
+                if (!name || !parentLink || !childLink)
+                    continue;  // urdfdom names what is missing
+                if (std::string(parentLink) == childLink)
+                    throw InputError(urdfName, quoted("joint", name),
+                                     "a child link other than its parent link '" + std::string(parentLink) + "'");
+                const auto [previous, fresh] = parentOf.emplace(childLink, std::make_pair(name, parentLink));
+                if (!fresh)
+                    throw InputError(urdfName, quoted("link", childLink),
+                                     "the child of one joint only (joints '" + previous->second.first + "' and '" +
+                                         name + "' both name it)");
+            }
+            for (const auto &entry : parentOf)
+            {
+                std::string link = entry.first;
+                for (std::size_t step = 0; step <= parentOf.size(); ++step)
+                {
+                    const auto up = parentOf.find(link);
+                    if (up == parentOf.end())
+                        break;
+                    link = up->second.second;
+                    if (link == entry.first)
+                        throw InputError(urdfName, quoted("link", entry.first),
+                                         "a link below the root (its parent joints form a loop)");
+                }
+            }
+        }
+
         std::shared_ptr<const RobotModel> buildRobot(const std::string &urdfXml, const std::string *srdfXml,
                                                      const std::string &urdfName, const std::string &srdfName)
         {
-            urdf::ModelInterfaceSharedPtr model;
-            try
-            {
-                model = urdf::parseURDF(urdfXml);
-            }
-            catch (const std::exception &)
-            {
-                model.reset();
-            }
-            if (!model || !model->getRoot())
-                throw InputError(urdfName, "", "not a valid URDF document");
-
-            std::map<std::string, int> collisionCounts;
             TiXmlDocument urdfDocument;
             urdfDocument.Parse(urdfXml.c_str());
+            if (const TiXmlElement *robot = urdfDocument.RootElement())
+                rejectJointLoops(*robot, urdfName);
+
+            urdf::ModelInterfaceSharedPtr model;
+            std::string urdfdomExplanation;
+            {
+                const UrdfdomMessages messages;
+                try
+                {
+                    model = urdf::parseURDF(urdfXml);
+                }
+                catch (const std::exception &)
+                {
+                    model.reset();
+                }
+                urdfdomExplanation = messages.explanation();
+            }
+            if (!model || !model->getRoot())
+                throw InputError(urdfName, "", "not a valid URDF document" + urdfdomExplanation);
+            // In a file whose joints form a loop, urdfdom's links own each other through child_links and would
+            // never be freed; the model is ours alone, so cut those links when done.
+            struct CutLinksWhenDone
+            {
+                urdf::ModelInterface &model;
+                ~CutLinksWhenDone()
+                {
+                    for (auto &entry : model.links_)
+                    {
+                        entry.second->child_links.clear();
+                        entry.second->child_joints.clear();
+                    }
+                }
+            } const cutLinks{*model};
+
+            std::map<std::string, int> collisionCounts;
             if (const TiXmlElement *robot = urdfDocument.RootElement())
                 for (const TiXmlElement *link = robot->FirstChildElement("link"); link;
                      link = link->NextSiblingElement("link"))
@@ -448,7 +571,8 @@ namespace burstar
                 if (!srdfRoot || srdfRoot->ValueStr() != "robot")
                     throw InputError(srdfName, "", "not a valid SRDF document (the root element must be <robot>)");
             }
-            return RobotBuilder(*model, std::move(collisionCounts), urdfName, srdfName).build(srdfRoot);
+            return RobotBuilder(*model, std::move(collisionCounts), urdfdomExplanation, urdfName, srdfName)
+                .build(srdfRoot);
         }
     }  // namespace
 

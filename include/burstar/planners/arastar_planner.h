@@ -114,7 +114,7 @@ namespace burstar
         bool useExperience_{true};
         double experienceWeight_{5.0};
         unsigned int seed_{1};
-        double guideTimeLimit_{2.0};
+        double guideTimeLimit_{5.0};
         double guideTime_{0.0};
         std::size_t guideWaypoints_{0};
         bool experienceActive_{false};  ///< the current iteration runs on the experience heuristic
