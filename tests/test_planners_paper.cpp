@@ -62,9 +62,11 @@ namespace
 
     template <typename Planner>
     std::shared_ptr<Planner> solvePaperSettings(burstar::PlanningProblem &problem, int degrees, double epsilon,
-                                                double planningTime, double repairTime)
+                                                double planningTime, double repairTime,
+                                                const std::string &heuristic = "experience")
     {
         auto planner = std::make_shared<Planner>(problem.setup->getSpaceInformation());
+        planner->setHeuristic(heuristic);
         planner->setEpsilon(epsilon);
         planner->setPrimitiveLength(degrees * M_PI / 180.0);
         planner->setPlanningTime(planningTime);
@@ -87,14 +89,17 @@ TEST_F(PaperScenarios, TwoDofBothPlannersReachEpsilonOneWithPathsNoLongerThanThe
     const auto paper = loadPaperTables();
     ASSERT_EQ(paper.size(), 54u) << "configs/benchmarks/paper/reference/paper_tables_2dof.csv";
     const char *names[] = {"2DoF_EASY", "2DoF_MEDIUM", "2DoF_HARD"};
+    for (const std::string heuristic : {"joint", "experience"})
     for (int scene = 1; scene <= 3; ++scene)
         for (int degrees = 4; degrees <= 12; ++degrees)
         {
-            SCOPED_TRACE(std::string(names[scene - 1]) + " at " + std::to_string(degrees) + " deg");
+            SCOPED_TRACE(std::string(names[scene - 1]) + " at " + std::to_string(degrees) + " deg, heuristic " +
+                         heuristic);
             auto fixedProblem = loadScenario(2, scene);
-            auto fixed = solvePaperSettings<burstar::LatticeARAstar>(fixedProblem, degrees, 10.0, 5.0, 1.0);
+            auto fixed =
+                solvePaperSettings<burstar::LatticeARAstar>(fixedProblem, degrees, 10.0, 5.0, 1.0, heuristic);
             auto bursProblem = loadScenario(2, scene);
-            auto burs = solvePaperSettings<burstar::BurARAstar>(bursProblem, degrees, 10.0, 5.0, 1.0);
+            auto burs = solvePaperSettings<burstar::BurARAstar>(bursProblem, degrees, 10.0, 5.0, 1.0, heuristic);
             ASSERT_TRUE(fixedProblem.setup->haveExactSolutionPath());
             ASSERT_TRUE(bursProblem.setup->haveExactSolutionPath());
             EXPECT_DOUBLE_EQ(fixed->currentEpsilon(), 1.0);
@@ -110,12 +115,33 @@ TEST_F(PaperScenarios, TwoDofBothPlannersReachEpsilonOneWithPathsNoLongerThanThe
         }
 }
 
-TEST_F(PaperScenarios, SevenDofEasyFirstSolutionWithBurs)
+TEST_F(PaperScenarios, SevenDofEasyFirstSolutionWithBursUnderThePapersHeuristic)
 {
     auto problem = loadScenario(7, 1);
-    auto burs = solvePaperSettings<burstar::BurARAstar>(problem, 9, 50.0, 60.0, 0.0);
+    auto burs = solvePaperSettings<burstar::BurARAstar>(problem, 9, 50.0, 60.0, 0.0, "joint");
     ASSERT_TRUE(problem.setup->haveExactSolutionPath());
     EXPECT_LT(burs->firstSolutionExpansions(), 1000u);
+}
+
+TEST_F(PaperScenarios, SevenDofFirstSolutionsAtEveryPrimitiveLengthWithTheDefaultHeuristic)
+{
+    // Issue 9's target in counts: 7DoF_MEDIUM and 7DoF_HARD solved at 5-12 deg, and at 9-12 deg with at
+    // least 10x fewer first-solution expansions than the authors' burs (their medians, authors_summary_7dof.csv:
+    // MEDIUM 240882 / 111786 / 108877 / 33741, HARD 437794 / 259862 / 140061 / 90120 at 9 / 10 / 11 / 12 deg).
+    const std::map<std::pair<int, int>, unsigned long> authors = {
+        {{2, 9}, 240882}, {{2, 10}, 111786}, {{2, 11}, 108877}, {{2, 12}, 33741},
+        {{3, 9}, 437794}, {{3, 10}, 259862}, {{3, 11}, 140061}, {{3, 12}, 90120}};
+    for (int scene = 2; scene <= 3; ++scene)
+        for (int degrees = 5; degrees <= 12; ++degrees)
+        {
+            SCOPED_TRACE("scene " + std::to_string(scene) + " at " + std::to_string(degrees) + " deg");
+            auto problem = loadScenario(7, scene);
+            auto burs = solvePaperSettings<burstar::BurARAstar>(problem, degrees, 50.0, 10.0, 0.0);
+            ASSERT_TRUE(problem.setup->haveExactSolutionPath());
+            const auto it = authors.find({scene, degrees});
+            if (it != authors.end())
+                EXPECT_LE(10 * burs->firstSolutionExpansions(), it->second);
+        }
 }
 
 TEST_F(PaperScenarios, EveryBurSuccessorIsCollisionFreeAlongItsWholeEdge)
