@@ -218,7 +218,9 @@ namespace burstar
                         endB = k;
                     }
             bool onSegment = entry.commonRadius >= 0.0 && entry.sphereCount > 2;
-            const Eigen::Vector3d along = spheres_[endB].centre - spheres_[endA].centre;
+            // A link without spheres has no valid sphere index to read.
+            const Eigen::Vector3d along = onSegment ? Eigen::Vector3d(spheres_[endB].centre - spheres_[endA].centre)
+                                                    : Eigen::Vector3d::Zero();
             for (std::uint32_t i = entry.firstSphere; i < entry.firstSphere + entry.sphereCount && onSegment; ++i)
             {
                 const Eigen::Vector3d offset = spheres_[i].centre - spheres_[endA].centre;
