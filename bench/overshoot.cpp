@@ -4,8 +4,11 @@
 //      synthetic graph that fills OPEN in one expansion;
 //   2. BurARAstar and LatticeARAstar on the paper's hard scenes and a MotionBenchMaker Panda scene, at
 //      epsilon 1 .. 100, stopped by a termination condition polled at every expansion, by OMPL's threaded one
-//      (solve(T) for T >= 1 s, checked every 0.1 s, as Benchmark does) and by the planners' own planning_time.
+//      (solve(T) for T >= 1 s, checked every 0.1 s, as Benchmark does) and by the planners' own planning_time;
+//   3. one 20 s run, in which the lattice's arrays and hash table grow several times.
 // Prints markdown tables. Usage: burstar_overshoot [--quick]
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstring>
@@ -34,6 +37,15 @@ namespace
     double secondsSince(Clock::time_point start)
     {
         return std::chrono::duration<double>(Clock::now() - start).count();
+    }
+
+    /// CPU time of the calling thread: a stretch of it is the planner's own work, without the time other
+    /// processes had the core (the machine is shared).
+    double threadSeconds()
+    {
+        timespec now{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+        return double(now.tv_sec) + 1e-9 * double(now.tv_nsec);
     }
 
     // Start 0 fans out to states 2 .. n+1 (cost 1 each), each of which reaches the goal 1 at a cost a little
@@ -151,7 +163,8 @@ namespace
 
     struct Measured
     {
-        double longestBetweenPolls{0.0};  ///< the longest stretch of planner work without a look at the ptc
+        double longestBetweenPolls{0.0};  ///< the longest stretch of wall time without a look at the ptc
+        double longestCpuBetweenPolls{0.0};  ///< the same in the planner thread's CPU time
         double worstOvershoot{-1.0};
         double meanOvershoot{0.0};
         double worstPlannerData{0.0};
@@ -185,10 +198,15 @@ namespace
             const auto started = Clock::now();
             auto lastPoll = started;
             double longest = 0.0;
+            double lastCpu = threadSeconds();
+            double longestCpu = 0.0;
             const ob::PlannerTerminationCondition polled([&] {
                 const auto now = Clock::now();
                 longest = std::max(longest, std::chrono::duration<double>(now - lastPoll).count());
                 lastPoll = now;
+                const double cpu = threadSeconds();
+                longestCpu = std::max(longestCpu, cpu - lastCpu);
+                lastCpu = cpu;
                 return std::chrono::duration<double>(now - started).count() >= limit;
             });
             ob::PlannerStatus status;
@@ -209,7 +227,10 @@ namespace
             result.worstPlannerData = std::max(result.worstPlannerData, secondsSince(dataStarted));
 
             if (stop == Stop::PolledPtc)
+            {
                 result.longestBetweenPolls = std::max(result.longestBetweenPolls, longest);
+                result.longestCpuBetweenPolls = std::max(result.longestCpuBetweenPolls, longestCpu);
+            }
             result.worstOvershoot = std::max(result.worstOvershoot, overshoot);
             result.meanOvershoot += overshoot / repeats;
             result.solvedRuns += status == ob::PlannerStatus::EXACT_SOLUTION;
@@ -232,8 +253,9 @@ int main(int argc, char **argv)
     const double limit = 1.0;
     std::cout << "## Planners, time limit " << limit << " s, " << repeats << " runs each\n\n"
               << "| scenario | planner | epsilon | stopped by | overshoot mean [ms] | overshoot max [ms] | "
-                 "longest between polls [ms] | solved runs | expansions (max) | getPlannerData max [ms] |\n"
-              << "|---|---|---:|---|---:|---:|---:|---:|---:|---:|\n";
+                 "longest between polls [ms] | the same, CPU [ms] | solved runs | expansions (max) | "
+                 "getPlannerData max [ms] |\n"
+              << "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const Scenario &scenario : scenarios())
         for (const std::string planner : {"BurARAstar", "LatticeARAstar"})
             for (const double epsilon : {1.0, 2.0, 10.0, 100.0})
@@ -247,8 +269,21 @@ int main(int argc, char **argv)
                               << stopName(stop) << " | " << std::fixed << std::setprecision(1)
                               << 1000.0 * m.meanOvershoot << " | " << 1000.0 * m.worstOvershoot << " | "
                               << (stop == Stop::PolledPtc ? milliseconds(m.longestBetweenPolls) : "") << " | "
+                              << (stop == Stop::PolledPtc ? milliseconds(m.longestCpuBetweenPolls) : "") << " | "
                               << m.solvedRuns << "/" << repeats << " | " << m.expansions << " | "
                               << 1000.0 * m.worstPlannerData << " |" << std::defaultfloat << std::endl;
                 }
+
+    if (!quick)
+    {
+        // Millions of lattice states: the arrays and the hash table grow several times during the run.
+        const double longLimit = 20.0;
+        std::cout << "\n## One long run: 7DoF_HARD, LatticeARAstar, epsilon 1, " << longLimit << " s\n\n"
+                  << "| overshoot [ms] | longest between polls [ms] | the same, CPU [ms] | expansions |\n"
+                     "|---:|---:|---:|---:|\n";
+        const Measured m = measure(scenarios()[1], "LatticeARAstar", 1.0, Stop::PolledPtc, longLimit, 1);
+        std::cout << "| " << milliseconds(m.worstOvershoot) << " | " << milliseconds(m.longestBetweenPolls) << " | "
+                  << milliseconds(m.longestCpuBetweenPolls) << " | " << m.expansions << " |" << std::endl;
+    }
     return 0;
 }
