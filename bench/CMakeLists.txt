@@ -13,6 +13,7 @@ if(BURSTAR_BUILD_BENCH)
   if(BURSTAR_MICRO_SOURCES)
     add_executable(burstar_micro ${BURSTAR_MICRO_SOURCES})
     target_link_libraries(burstar_micro PRIVATE burstar benchmark::benchmark)
+    target_compile_options(burstar_micro PRIVATE -Wall -Wextra)
     target_compile_definitions(burstar_micro PRIVATE BURSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
   # How far past their time limit the planners return (docs/results.md, "Time-limit overshoot").

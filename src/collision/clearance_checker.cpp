@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <string>
+#include <typeinfo>
 
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Exception.h>
 
 #include "burstar/collision/collision_world.h"
@@ -17,7 +19,10 @@ namespace burstar
         // Joint values of the state being checked; per thread so that checking allocates nothing.
         double *jointBuffer(std::size_t size)
         {
-            static thread_local std::vector<double> buffer;
+            // In the thread's collision scratch, which any query sizes: checks of either kind allocate nothing.
+            // The world's queries only ever grow it to its robot's dof, which this size already is, so the
+            // pointer stays valid through the query.
+            std::vector<double> &buffer = CollisionWorld::threadScratch().stateJoints;
             if (buffer.size() < size)
                 buffer.resize(size);
             return buffer.data();
@@ -41,7 +46,11 @@ namespace burstar
     ClearanceValidityChecker::ClearanceValidityChecker(const ob::SpaceInformationPtr &si,
                                                        std::shared_ptr<const RobotModel> robot,
                                                        const Scene &scene, Options options)
-      : ob::StateValidityChecker(si), robot_(std::move(robot)), map_(si->getStateSpace()), options_(options)
+      : ob::StateValidityChecker(si)
+      , robot_(std::move(robot))
+      , map_(si->getStateSpace())
+      , plainRealVector_(typeid(*si->getStateSpace()) == typeid(ob::RealVectorStateSpace))
+      , options_(options)
     {
         if (!robot_)
             throw ompl::Exception("ClearanceValidityChecker: no robot model");
@@ -83,6 +92,9 @@ namespace burstar
         collisionChecks_.fetch_add(1, std::memory_order_relaxed);
         if (!si_->satisfiesBounds(state))
             return false;
+        // In a plain RealVectorStateSpace the state's values are the joint vector already.
+        if (plainRealVector_)
+            return collisionFree(state->as<ob::RealVectorStateSpace::StateType>()->values);
         double *q = jointBuffer(map_.size());
         map_.toVector(state, q);
         return collisionFree(q);
@@ -192,10 +204,11 @@ namespace burstar
         query.linkDistance = report.linkDistance.data();
         query.nearestOnRobot = report.linkNearestOnRobot.data();
         query.nearestOnWorld = report.linkNearestOnWorld.data();
-        // After an early stop the pairs not visited may still touch; validity must not depend on the threshold.
-        query.contactAfterStop = true;
         const CollisionWorld::DistanceOutcome outcome = world_->worldDistance(scratch, query);
-        const double distance = outcome.distance;
+        double distance = outcome.distance;
+        // After an early stop the pairs not visited may still touch; validity must not depend on the threshold.
+        if (outcome.stoppedEarly && distance > 0.0 && world_->worldContact(scratch))
+            distance = 0.0;
         report.clearance = distance - margin_;
         report.stoppedEarly = outcome.stoppedEarly;
         if (margin_ > 0.0)

@@ -370,11 +370,6 @@ namespace burstar
             return;
         resizeGeometry(scratch.geometry);
         resizeGeometry(scratch.sweepBase);
-        for (RobotGeometry &spare : scratch.spares)
-        {
-            resizeGeometry(spare);
-            spare.jointValues.clear();
-        }
         if (scratch.nearestObstacle.size() < links_.size())
             scratch.nearestObstacle.resize(links_.size());
         if (scratch.baseDistance.size() < links_.size())
@@ -395,6 +390,8 @@ namespace burstar
             scratch.baseReach.resize(links_.size() * robot_->dof());
         if (scratch.baseUnmovedState.size() < robot_->dof())
             scratch.baseUnmovedState.resize(robot_->dof());
+        if (scratch.stateJoints.size() < robot_->dof())
+            scratch.stateJoints.resize(robot_->dof());
         // Nothing of another world's sweep base can be reused.
         scratch.sweepBase.jointValues.clear();
         std::fill(scratch.nearestObstacle.begin(), scratch.nearestObstacle.end(), -1);
@@ -542,35 +539,21 @@ namespace burstar
         return first;
     }
 
-    void CollisionWorld::takeNearestGeometry(const double *q, CollisionScratch &scratch, bool sweepBaseToo) const
+    void CollisionWorld::takeSweepBaseIfNearer(const double *q, CollisionScratch &scratch) const
     {
-        std::size_t unchanged = firstChangedLink(scratch.geometry, q);
-        RobotGeometry *nearest = nullptr;
-        for (RobotGeometry &spare : scratch.spares)
-        {
-            const std::size_t spareUnchanged = firstChangedLink(spare, q);
-            if (spareUnchanged > unchanged)
-            {
-                unchanged = spareUnchanged;
-                nearest = &spare;
-            }
-        }
         // A search expands a child of the state it expanded last, more often than not: the sweep base still
         // holds that state, and then only the links below the changed joint move.
-        if (sweepBaseToo && firstChangedLink(scratch.sweepBase, q) > unchanged)
+        if (firstChangedLink(scratch.sweepBase, q) > firstChangedLink(scratch.geometry, q))
         {
             std::swap(scratch.geometry, scratch.sweepBase);
             scratch.sweepBase.jointValues.clear();  // its distances belong to the geometry just taken
-            return;
         }
-        if (nearest)
-            std::swap(scratch.geometry, *nearest);  // the geometry left behind becomes a spare
     }
 
     void CollisionWorld::prepare(const double *q, CollisionScratch &scratch) const
     {
         resizeScratch(scratch);
-        takeNearestGeometry(q, scratch, true);
+        takeSweepBaseIfNearer(q, scratch);
         RobotGeometry &geometry = scratch.geometry;
         const std::size_t changed = updateKinematics(q, geometry);
         for (std::size_t e = 0; e < links_.size(); ++e)
@@ -587,7 +570,6 @@ namespace burstar
     bool CollisionWorld::contact(const double *q, CollisionScratch &scratch, bool self) const
     {
         resizeScratch(scratch);
-        takeNearestGeometry(q, scratch, false);
         RobotGeometry &geometry = scratch.geometry;
         const std::size_t changed = updateKinematics(q, geometry);
         for (std::size_t e = changed; e < links_.size(); ++e)
@@ -881,14 +863,6 @@ namespace burstar
             if (stop)
             {
                 outcome.stoppedEarly = true;
-                // The links finished before were free; the one cut short and those not visited may touch.
-                if (query.contactAfterStop && outcome.distance > 0.0)
-                    for (std::size_t rest = step; rest < count; ++rest)
-                        if (linkContact(scratch, (start + rest) % count))
-                        {
-                            outcome.distance = 0.0;
-                            break;
-                        }
                 break;
             }
             if (!profile && outcome.distance <= 0.0)

@@ -83,6 +83,7 @@ namespace burstar
     private:
         std::shared_ptr<const RobotModel> robot_;
         JointVectorMap map_;
+        bool plainRealVector_;  ///< the space is exactly a RealVectorStateSpace: states hold the joint vector
         Options options_;
         std::unique_ptr<const CollisionWorld> world_;
         double margin_{0.0};

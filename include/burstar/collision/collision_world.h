@@ -1,6 +1,5 @@
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -40,9 +39,6 @@ namespace burstar
     struct CollisionScratch
     {
         RobotGeometry geometry;                      ///< the configuration of the last prepare()
-        /// Configurations placed before, kept so that a query near one of them recomputes little (a goal
-        /// connection's samples from neighbouring states differ in one joint).
-        std::array<RobotGeometry, 2> spares;
         std::vector<std::int32_t> nearestObstacle;   ///< per geometric link: the nearest obstacle last time
         std::int32_t nearestLink{0};                 ///< the geometric link nearest to the world last time
         std::uint64_t owner{0};                      ///< id of the world everything here belongs to
@@ -63,6 +59,8 @@ namespace burstar
         std::vector<char> sweepTurnReady;
         std::vector<double> certificateAt, certificateRadius;  ///< one link's: offset and half width, radians
 
+        /// The joint vector of the OMPL state a checker is looking at.
+        std::vector<double> stateJoints;
         /// A state the checker found valid last, for end states checked again and again (goal connections);
         /// keyed by the world that answered.
         std::vector<double> rememberedValid;
@@ -100,9 +98,6 @@ namespace burstar
             double *linkDistance{nullptr};
             Eigen::Vector3d *nearestOnRobot{nullptr};
             Eigen::Vector3d *nearestOnWorld{nullptr};
-            /// After an early stop, also find out whether the robot touches the world (distance 0 then),
-            /// checking only the links the query did not finish.
-            bool contactAfterStop{false};
         };
 
         struct DistanceOutcome
@@ -279,8 +274,8 @@ namespace burstar
         void placeCentres(RobotGeometry &geometry, std::size_t index) const;
         // The first robot link whose pose differs between the geometry's configuration and q.
         std::size_t firstChangedLink(const RobotGeometry &geometry, const double *q) const;
-        // Makes scratch.geometry the kept configuration (a spare or, when allowed, the sweep base) nearest to q.
-        void takeNearestGeometry(const double *q, CollisionScratch &scratch, bool sweepBaseToo) const;
+        // Makes scratch.geometry the sweep base when that is nearer to q.
+        void takeSweepBaseIfNearer(const double *q, CollisionScratch &scratch) const;
         void resizeGeometry(RobotGeometry &geometry) const;
         Part part(const RobotGeometry &geometry, const LinkEntry &entry, std::uint32_t k) const;
         double obstacleLowerBound(const Eigen::Vector3d &centre, double radius, std::int32_t obstacle) const;
