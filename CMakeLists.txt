@@ -65,12 +65,21 @@ target_compile_options(burstar PRIVATE -Wall -Wextra)
 target_compile_definitions(burstar PRIVATE TIXML_USE_STL)
 
 file(GLOB BURSTAR_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
-add_executable(burstar_cli ${BURSTAR_CLI_SOURCES})
+# The commit the tool is built from, looked up at every build (the file changes only with the commit).
+set(BURSTAR_COMMIT_SOURCE ${PROJECT_BINARY_DIR}/generated/burstar_commit.cpp)
+add_custom_target(burstar_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${BURSTAR_COMMIT_SOURCE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/burstar_commit.cmake
+  BYPRODUCTS ${BURSTAR_COMMIT_SOURCE}
+  COMMENT "Looking up the commit burstar is built from")
+add_executable(burstar_cli ${BURSTAR_CLI_SOURCES} ${BURSTAR_COMMIT_SOURCE})
+add_dependencies(burstar_cli burstar_commit)
 set_target_properties(burstar_cli PROPERTIES OUTPUT_NAME burstar RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(burstar_cli PRIVATE burstar burstar_bench Boost::program_options)
 target_compile_options(burstar_cli PRIVATE -Wall -Wextra)
 target_compile_definitions(burstar_cli PRIVATE
-  BURSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BURSTAR_VERSION="${PROJECT_VERSION}")
+  BURSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BURSTAR_VERSION="${PROJECT_VERSION}"
+  BURSTAR_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}")
 # The installed tool finds the installed library next to it.
 set_target_properties(burstar_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 

@@ -24,8 +24,13 @@ import sys
 from collections import defaultdict
 from pathlib import Path
 
-SOURCE_DIR = Path(__file__).resolve().parent.parent
-REFERENCE_DIR = SOURCE_DIR / "configs" / "benchmarks" / "paper" / "reference"
+SCRIPT_DIR = Path(__file__).resolve().parent
+SOURCE_DIR = SCRIPT_DIR.parent
+# Installed, the paper's figures sit beside this script (PREFIX/share/burstar/reference); in the source tree they
+# are configs/benchmarks/paper/reference.
+REFERENCE_DIR = next((d for d in (SCRIPT_DIR / "reference",
+                                   SOURCE_DIR / "configs" / "benchmarks" / "paper" / "reference") if d.is_dir()),
+                     SCRIPT_DIR / "reference")
 DIFFICULTY_ORDER = {"EASY": 0, "MEDIUM": 1, "HARD": 2}
 KIND_LABEL = {"fixed": "fixed primitives (LatticeARAstar)", "burs": "burs (BurARAstar)"}
 
@@ -218,6 +223,9 @@ def lscpu_field(text, field):
 
 
 def git_commit():
+    # `burstar bench` and `burstar report` pass the commit they were built from.
+    if os.environ.get("BURSTAR_COMMIT"):
+        return os.environ["BURSTAR_COMMIT"]
     try:
         commit = subprocess.run(["git", "-C", str(SOURCE_DIR), "rev-parse", "HEAD"], capture_output=True,
                                 text=True, check=True).stdout.strip()

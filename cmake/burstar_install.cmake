@@ -8,6 +8,10 @@ install(TARGETS burstar EXPORT burstarTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS burstar_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# What `burstar bench` and `burstar report` need at run time: the report script and the paper's figures.
+install(FILES ${PROJECT_SOURCE_DIR}/bench/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/burstar)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/benchmarks/paper/reference/
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/burstar/reference)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/burstar DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h")
 

@@ -2,7 +2,8 @@
 # Checks burstar as an application sees it: installs an existing build (BUILD_DIR, default build) into a
 # temporary prefix, builds examples/point_among_discs against the installed CMake package and runs it, builds
 # examples/pkg_config/minimal.cpp with pkg-config against burstar.pc and runs it, and runs the installed
-# burstar tool. Nothing outside the temporary directory is touched; it is removed at the end.
+# burstar tool (plan, and a one-run bench with its report). Nothing outside the temporary directory is touched;
+# it is removed at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source_dir=$PWD
@@ -41,4 +42,13 @@ step "the installed burstar tool"
     --planner BurARAstar --time 10 >"$work/plan.json"
 grep -q '"solved": true' "$work/plan.json" || { cat "$work/plan.json" >&2; exit 1; }
 
+step "the installed burstar bench and its report"
+[[ -e $prefix/share/burstar/report.py && -e $prefix/share/burstar/reference/paper_tables_2dof.csv ]] ||
+    { echo "check_install: share/burstar/report.py or its reference figures were not installed" >&2; exit 1; }
+"$prefix/bin/burstar" bench configs/benchmarks/quick/2DoF_EASY_m08.cfg --runs 1 --out "$work/bench" >"$work/bench.out" 2>&1 ||
+    { cat "$work/bench.out" >&2; exit 1; }
+commit=$(sed -n 's/^burstar commit: //p' "$work/bench/2DoF_EASY_m08.log" | head -n1)
+[[ -n $commit ]] && grep -qF "| burstar commit (report) | $commit |" "$work/bench/report.md" &&
+    grep -q "paper" "$work/bench/report.md" ||
+    { echo "check_install: the installed tool's report lacks its commit ($commit) or the paper's figures" >&2; exit 1; }
 step "passed"

@@ -134,32 +134,36 @@ namespace burstar::cli
 
         std::string provenance()
         {
-            std::string commit;
-            if (bench::runProgram({"git", "-C", sourceDir(), "rev-parse", "HEAD"}, "", &commit) != 0 ||
-                commit.empty())
-                commit = "none";
-            while (!commit.empty() && (commit.back() == '\n' || commit.back() == '\r'))
-                commit.pop_back();
-            if (commit != "none")
-            {
-                std::string changes;
-                bench::runProgram({"git", "-C", sourceDir(), "status", "--porcelain", "--untracked-files=no"}, "",
-                                  &changes);
-                if (!changes.empty())
-                    commit += " (with uncommitted changes)";
-            }
-            return std::string("burstar version: ") + BURSTAR_VERSION + "\nburstar commit: " + commit +
+            return std::string("burstar version: ") + BURSTAR_VERSION + "\nburstar commit: " + buildCommit() +
                    "\nburstar source: " + sourceDir();
+        }
+
+        // The report script: beside the installed tool (PREFIX/share/burstar), else in the source tree the tool
+        // was built from.
+        fs::path reportScript()
+        {
+            boost::system::error_code error;
+            const fs::path executable = fs::read_symlink("/proc/self/exe", error);
+            if (!error)
+            {
+                const fs::path installed = executable.parent_path().parent_path() / BURSTAR_INSTALL_DATADIR /
+                                           "burstar" / "report.py";
+                if (fs::exists(installed, error))
+                    return installed;
+            }
+            return fs::path(sourceDir()) / "bench" / "report.py";
         }
 
         int writeReport(const std::string &outputDir)
         {
-            const std::string script = (fs::path(sourceDir()) / "bench" / "report.py").string();
+            const std::string script = reportScript().string();
             if (!fs::exists(script))
             {
                 std::cerr << "burstar: the report script " << script << " is missing\n";
                 return kExitToolFailed;
             }
+            // The report's own provenance line: the commit this tool was built from, not the source tree's now.
+            ::setenv("BURSTAR_COMMIT", buildCommit(), 1);
             const int status = bench::runProgram({python(), script, outputDir});
             if (status != 0)
             {

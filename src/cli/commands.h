@@ -33,6 +33,10 @@ namespace burstar::cli
     /// Runs a command, mapping InputError to exit 1 and UsageError to exit 2 with one line on stderr.
     int runGuarded(const Command &command, int argc, char **argv);
 
+    /// The commit the tool was built from, with " (with uncommitted changes)" when the tree differed from it
+    /// (written at build time by cmake/burstar_commit.cmake).
+    const char *buildCommit();
+
     int runCheck(int argc, char **argv);
     int runPlan(int argc, char **argv);
     int runBench(int argc, char **argv);
