@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_runner.h"
+#include "temporary_directory.h"
 
 namespace fs = boost::filesystem;
 using namespace burstar_test;
@@ -403,24 +404,9 @@ namespace
         return line.size() <= limit ? line : line.substr(0, limit) + " ...";
     }
 
-    class BadInputsCli : public ::testing::Test
+    class BadInputsCli : public burstar_test::TemporaryDirectoryTest
     {
     protected:
-        void SetUp() override
-        {
-            char pattern[] = "/tmp/burstar_bad_inputs_XXXXXX";
-            ASSERT_NE(::mkdtemp(pattern), nullptr);
-            dir_ = pattern;
-        }
-
-        void TearDown() override
-        {
-            if (!HasFailure())
-                fs::remove_all(dir_);
-            else
-                std::cerr << "bad inputs kept in " << dir_ << "\n";
-        }
-
         /// Runs every row in a directory of its own; returns the table of docs/reliability.md.
         std::string runTable()
         {
@@ -472,7 +458,6 @@ namespace
             return table.str();
         }
 
-        fs::path dir_;
     };
 
     std::string documentedTable()

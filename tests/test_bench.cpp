@@ -16,6 +16,8 @@
 #include <boost/filesystem.hpp>
 #include <gtest/gtest.h>
 
+#include "temporary_directory.h"
+
 namespace fs = boost::filesystem;
 
 namespace
@@ -42,24 +44,9 @@ namespace
         std::string output;  ///< stdout and stderr
     };
 
-    class BenchCliTest : public ::testing::Test
+    class BenchCliTest : public burstar_test::TemporaryDirectoryTest
     {
     protected:
-        void SetUp() override
-        {
-            char pattern[] = "/tmp/burstar_test_bench_XXXXXX";
-            ASSERT_NE(::mkdtemp(pattern), nullptr);
-            dir_ = pattern;
-        }
-
-        void TearDown() override
-        {
-            if (!HasFailure())
-                fs::remove_all(dir_);
-            else
-                std::cerr << "test files kept in " << dir_ << "\n";
-        }
-
         fs::path writeConfig(const std::string &name, const std::string &text) const
         {
             const fs::path path = dir_ / name;
@@ -131,7 +118,6 @@ namespace
             return text + "burarastar.d_crit = 0.03\nrrtconnect =\n";
         }
 
-        fs::path dir_;
     };
 
     TEST_F(BenchCliTest, TinyBenchmarkFillsTheDatabase)

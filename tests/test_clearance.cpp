@@ -32,36 +32,10 @@
 #include "burstar/robot/urdf_loader.h"
 #include "burstar/scene/scene.h"
 
+#include "counting_allocator.h"
+
 namespace ob = ompl::base;
 using namespace burstar;
-
-// Allocation counting for the steady-state test: the replacement is program-wide, counting only while a thread
-// asks for it.
-namespace
-{
-    std::atomic<long> allocationCount{0};
-    thread_local bool countAllocations = false;
-}  // namespace
-
-void *operator new(std::size_t size)
-{
-    if (countAllocations)
-        ++allocationCount;
-    if (void *memory = std::malloc(size ? size : 1))
-        return memory;
-    throw std::bad_alloc();
-}
-// The nothrow form too (std::stable_sort's buffer): under AddressSanitizer it would otherwise come from ASan's
-// allocator and go back through the free() below, which ASan reports as a mismatch.
-void *operator new(std::size_t size, const std::nothrow_t &) noexcept
-{
-    if (countAllocations)
-        ++allocationCount;
-    return std::malloc(size ? size : 1);
-}
-void operator delete(void *memory) noexcept { std::free(memory); }
-void operator delete(void *memory, std::size_t) noexcept { std::free(memory); }
-void operator delete(void *memory, const std::nothrow_t &) noexcept { std::free(memory); }
 
 namespace
 {
@@ -773,8 +747,7 @@ TEST_F(ClearanceTest, SteadyStateQueriesAllocateNothing)
     setup.checker->computeClearance(states[0].data(), report);  // sizes the report and this thread's scratch
     setup.checker->isValid(state.get());
 
-    allocationCount = 0;
-    countAllocations = true;
+    burstar_test::AllocationCounter allocations;
     double sink = 0.0;
     for (const auto &q : states)
     {
@@ -784,8 +757,7 @@ TEST_F(ClearanceTest, SteadyStateQueriesAllocateNothing)
         setup.checker->jointMap().fromVector(q.data(), state.get());
         sink += setup.checker->isValid(state.get()) + setup.checker->clearance(state.get());
     }
-    countAllocations = false;
-    EXPECT_EQ(allocationCount.load(), 0) << sink;
+    EXPECT_EQ(allocations.stop(), 0) << sink;
 }
 
 TEST_F(ClearanceTest, CountersCountQueriesAndChecks)

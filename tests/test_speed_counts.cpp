@@ -25,33 +25,10 @@
 #include "burstar/search/bur_primitives.h"
 #include "burstar/search/joint_lattice_graph.h"
 
+#include "counting_allocator.h"
+
 namespace ob = ompl::base;
 using namespace burstar;
-
-// Allocation counting: the replacement is program-wide, counting only while a thread asks for it.
-namespace
-{
-    std::atomic<long> allocationCount{0};
-    thread_local bool countAllocations = false;
-}  // namespace
-
-void *operator new(std::size_t size)
-{
-    if (countAllocations)
-        ++allocationCount;
-    if (void *memory = std::malloc(size ? size : 1))
-        return memory;
-    throw std::bad_alloc();
-}
-void *operator new(std::size_t size, const std::nothrow_t &) noexcept
-{
-    if (countAllocations)
-        ++allocationCount;
-    return std::malloc(size ? size : 1);
-}
-void operator delete(void *memory) noexcept { std::free(memory); }
-void operator delete(void *memory, std::size_t) noexcept { std::free(memory); }
-void operator delete(void *memory, const std::nothrow_t &) noexcept { std::free(memory); }
 
 namespace
 {
@@ -334,12 +311,10 @@ TEST_F(SpeedCounts, SteadyStateExpansionsAllocateNothingButLatticeGrowth)
         };
         expand(1000);
         const std::size_t statesBefore = graph.stateCount();
-        allocationCount = 0;
-        countAllocations = true;
+        burstar_test::AllocationCounter counter;
         const StateId measured = 4000;
         expand(measured);
-        countAllocations = false;
-        const long allocations = allocationCount.load();
+        const long allocations = counter.stop();
         const double growth = std::log2(double(graph.stateCount()) / double(statesBefore));
         RecordProperty("allocations", static_cast<int>(allocations));
         std::cout << (burs ? "BurPrimitives" : "FixedPrimitives") << ": " << allocations << " allocations in "
@@ -368,18 +343,17 @@ TEST_F(SpeedCounts, DiscreteMotionValidatorAllocatesPerMotionJointMotionValidato
     burstar.checkMotion(from.get(), goal.get());
     for (const bool useOmpl : {true, false})
     {
-        allocationCount = 0;
-        countAllocations = true;
+        burstar_test::AllocationCounter counter;
         for (int i = 0; i < 100; ++i)
         {
             const ob::MotionValidator &validator = useOmpl ? static_cast<const ob::MotionValidator &>(ompl) : burstar;
             validator.checkMotion(from.get(), to.get());
             validator.checkMotion(from.get(), goal.get());
         }
-        countAllocations = false;
+        const long allocations = counter.stop();
         if (useOmpl)
-            EXPECT_GE(allocationCount.load(), 200);
+            EXPECT_GE(allocations, 200);
         else
-            EXPECT_EQ(allocationCount.load(), 0);
+            EXPECT_EQ(allocations, 0);
     }
 }

@@ -26,6 +26,7 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include "burstar/collision/collision_world.h"
+#include "burstar/collision/fcl_geometry.h"
 #include "burstar/search/arastar.h"
 #include "burstar/search/bur_primitives.h"
 #include "burstar/search/joint_lattice_graph.h"
@@ -295,25 +296,6 @@ namespace burstar::micro
             Eigen::Isometry3d robotPose, obstaclePose;
         };
 
-        std::shared_ptr<fcl::CollisionGeometryd> fclShape(const Shape &shape)
-        {
-            std::shared_ptr<fcl::CollisionGeometryd> geometry;
-            switch (shape.type)
-            {
-                case ShapeType::Sphere:
-                    geometry = std::make_shared<fcl::Sphered>(shape.size.x());
-                    break;
-                case ShapeType::Box:
-                    geometry = std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
-                    break;
-                case ShapeType::Cylinder:
-                    geometry = std::make_shared<fcl::Cylinderd>(shape.size.x(), shape.size.y());
-                    break;
-            }
-            geometry->computeLocalAABB();
-            return geometry;
-        }
-
         std::vector<std::vector<NarrowphasePair>> nearestPairs(const MicroScenario &s)
         {
             const RobotModel &robot = *s.problem.robot;
@@ -333,7 +315,7 @@ namespace burstar::micro
                         {
                             if (scene.acm.allowed(link.name, obstacle.id))
                                 continue;
-                            NarrowphasePair pair{fclShape(shape), fclShape(obstacle.shape), poses[k] * shape.pose,
+                            NarrowphasePair pair{fclGeometry(shape), fclGeometry(obstacle.shape), poses[k] * shape.pose,
                                                  obstacle.shape.pose};
                             fcl::DistanceRequestd request;
                             fcl::DistanceResultd result;

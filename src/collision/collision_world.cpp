@@ -1,4 +1,5 @@
 #include "burstar/collision/collision_world.h"
+#include "burstar/collision/fcl_geometry.h"
 
 #include <algorithm>
 #include <atomic>
@@ -46,25 +47,6 @@ namespace burstar
             for (std::size_t i = 0; i < count; ++i)
                 bound.radius = std::max(bound.radius, (balls[i].centre - bound.centre).norm() + balls[i].radius);
             return bound;
-        }
-
-        std::shared_ptr<const fcl::CollisionGeometryd> makeGeometry(const Shape &shape)
-        {
-            std::shared_ptr<fcl::CollisionGeometryd> geometry;
-            switch (shape.type)
-            {
-                case ShapeType::Sphere:
-                    geometry = std::make_shared<fcl::Sphered>(shape.size.x());
-                    break;
-                case ShapeType::Box:
-                    geometry = std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
-                    break;
-                case ShapeType::Cylinder:
-                    geometry = std::make_shared<fcl::Cylinderd>(shape.size.x(), shape.size.y());
-                    break;
-            }
-            geometry->computeLocalAABB();
-            return geometry;
         }
 
         // One FCL distance; request and result live on the stack so that threads share nothing but the
@@ -124,7 +106,7 @@ namespace burstar
         for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
         {
             const Shape &shape = scene.obstacles[i].shape;
-            ObstacleEntry entry{shape.type, 0, makeGeometry(shape), shape.pose};
+            ObstacleEntry entry{shape.type, 0, fclGeometry(shape), shape.pose};
             const Eigen::Matrix3d worldToLocal = shape.pose.rotation().transpose();
             const Eigen::Vector3d centre = shape.pose.translation();
             const auto index = static_cast<std::int32_t>(i);
@@ -166,7 +148,7 @@ namespace burstar
                 if (shape.type == ShapeType::Sphere)
                     sphereBalls.push_back(balls.back());
                 else
-                    solids_.push_back({makeGeometry(shape), shape.pose, shape.boundingRadius()});
+                    solids_.push_back({fclGeometry(shape), shape.pose, shape.boundingRadius()});
             }
             const Ball linkBound = enclose(balls.data(), balls.size());
             entry.boundCentre = linkBound.centre;
@@ -197,7 +179,7 @@ namespace burstar
                 for (std::size_t i = first; i < first + count; ++i)
                 {
                     spheres_.push_back({sphereBalls[i].centre, sphereBalls[i].radius});
-                    sphereGeometry_.push_back(makeGeometry(Shape::sphere(sphereBalls[i].radius)));
+                    sphereGeometry_.push_back(fclGeometry(Shape::sphere(sphereBalls[i].radius)));
                 }
             }
             entry.sphereCount = static_cast<std::uint32_t>(spheres_.size()) - entry.firstSphere;
