@@ -630,6 +630,60 @@ namespace burstar
         return point;
     }
 
+    template <class Visit>
+    bool CollisionWorld::visitKernelObstacles(const LinkEntry &entry, std::int32_t guess, Visit &&visit) const
+    {
+        auto visitBox = [&](std::int32_t b)
+        {
+            const BoxObstacle &box = boxes_[static_cast<std::size_t>(b)];
+            if (box.axisAligned)
+                return visit([&box](const Eigen::Vector3d &p)
+                             { return kernels::pointAlignedBoxSquaredDistance(p, box.centre, box.halfExtents); },
+                             box.obstacle);
+            return visit(
+                [&box](const Eigen::Vector3d &p)
+                { return kernels::pointBoxSquaredDistance(p, box.worldToLocal, box.centre, box.halfExtents); },
+                box.obstacle);
+        };
+        auto visitSphere = [&](std::int32_t s)
+        {
+            const SphereObstacle &sphere = sphereObstacles_[static_cast<std::size_t>(s)];
+            return visit([&sphere](const Eigen::Vector3d &p)
+                         { return kernels::pointSphereSquaredDistance(p, sphere.centre, sphere.radius); },
+                         sphere.obstacle);
+        };
+        auto visitCylinder = [&](std::int32_t c)
+        {
+            const CylinderObstacle &cylinder = cylinders_[static_cast<std::size_t>(c)];
+            return visit(
+                [&cylinder](const Eigen::Vector3d &p)
+                {
+                    return kernels::pointCylinderSquaredDistance(p, cylinder.worldToLocal, cylinder.centre,
+                                                                 cylinder.radius, cylinder.halfLength);
+                },
+                cylinder.obstacle);
+        };
+        if (guess >= 0)
+        {
+            const ObstacleEntry &obstacle = obstacles_[static_cast<std::size_t>(guess)];
+            const bool done = obstacle.type == ShapeType::Box    ? visitBox(obstacle.index) :
+                              obstacle.type == ShapeType::Sphere ? visitSphere(obstacle.index) :
+                                                                   visitCylinder(obstacle.index);
+            if (done)
+                return true;
+        }
+        for (const std::int32_t b : entry.boxes)
+            if (boxes_[static_cast<std::size_t>(b)].obstacle != guess && visitBox(b))
+                return true;
+        for (const std::int32_t s : entry.spheres)
+            if (sphereObstacles_[static_cast<std::size_t>(s)].obstacle != guess && visitSphere(s))
+                return true;
+        for (const std::int32_t c : entry.cylinders)
+            if (cylinders_[static_cast<std::size_t>(c)].obstacle != guess && visitCylinder(c))
+                return true;
+        return false;
+    }
+
     bool CollisionWorld::linkDistance(const CollisionScratch &scratch, std::size_t index, double cap,
                                       double stopBelow, double &best, Nearest &nearest) const
     {
@@ -673,61 +727,10 @@ namespace burstar
             }
             return false;
         };
-        auto visitBox = [&](std::int32_t b)
-        {
-            const BoxObstacle &box = boxes_[static_cast<std::size_t>(b)];
-            if (box.axisAligned)
-                return visit([&box](const Eigen::Vector3d &p)
-                             { return kernels::pointAlignedBoxSquaredDistance(p, box.centre, box.halfExtents); },
-                             box.obstacle);
-            return visit(
-                [&box](const Eigen::Vector3d &p)
-                { return kernels::pointBoxSquaredDistance(p, box.worldToLocal, box.centre, box.halfExtents); },
-                box.obstacle);
-        };
-        auto visitSphere = [&](std::int32_t s)
-        {
-            const SphereObstacle &sphere = sphereObstacles_[static_cast<std::size_t>(s)];
-            return visit([&sphere](const Eigen::Vector3d &p)
-                         { return kernels::pointSphereSquaredDistance(p, sphere.centre, sphere.radius); },
-                         sphere.obstacle);
-        };
-        auto visitCylinder = [&](std::int32_t c)
-        {
-            const CylinderObstacle &cylinder = cylinders_[static_cast<std::size_t>(c)];
-            return visit(
-                [&cylinder](const Eigen::Vector3d &p)
-                {
-                    return kernels::pointCylinderSquaredDistance(p, cylinder.worldToLocal, cylinder.centre,
-                                                                 cylinder.radius, cylinder.halfLength);
-                },
-                cylinder.obstacle);
-        };
-
-        if (sphereCount > 0)
-        {
-            // Last time's nearest obstacle first: it usually is the nearest again, and the bound then
-            // prunes most other obstacles.
-            const std::int32_t guess = scratch.nearestObstacle[index];
-            if (guess >= 0)
-            {
-                const ObstacleEntry &obstacle = obstacles_[static_cast<std::size_t>(guess)];
-                const bool settled = obstacle.type == ShapeType::Box      ? visitBox(obstacle.index) :
-                                     obstacle.type == ShapeType::Sphere   ? visitSphere(obstacle.index) :
-                                                                            visitCylinder(obstacle.index);
-                if (settled)
-                    return true;
-            }
-            for (std::int32_t b : entry.boxes)
-                if (boxes_[static_cast<std::size_t>(b)].obstacle != guess && visitBox(b))
-                    return true;
-            for (std::int32_t s : entry.spheres)
-                if (sphereObstacles_[static_cast<std::size_t>(s)].obstacle != guess && visitSphere(s))
-                    return true;
-            for (std::int32_t c : entry.cylinders)
-                if (cylinders_[static_cast<std::size_t>(c)].obstacle != guess && visitCylinder(c))
-                    return true;
-        }
+        // Last time's nearest obstacle first: it usually is the nearest again, and the bound then prunes most
+        // other obstacles.
+        if (sphereCount > 0 && visitKernelObstacles(entry, scratch.nearestObstacle[index], visit))
+            return true;
 
         for (std::uint32_t k = sphereCount; k < sphereCount + entry.solidCount; ++k)
         {
@@ -828,7 +831,8 @@ namespace burstar
                 {
                     if (nearest.sphere >= 0)
                     {
-                        const Eigen::Vector3d &centre = scratch.geometry.sphereCentres[static_cast<std::size_t>(nearest.sphere)];
+                        const Eigen::Vector3d &centre =
+                            scratch.geometry.sphereCentres[static_cast<std::size_t>(nearest.sphere)];
                         nearest.onWorld = closestObstaclePoint(centre, nearest.obstacle);
                         nearest.onRobot = kernels::sphereSurfacePointTowards(
                             centre, spheres_[static_cast<std::size_t>(nearest.sphere)].radius, nearest.onWorld);
@@ -886,7 +890,8 @@ namespace burstar
             for (std::uint32_t c = entry.firstCluster; c < entry.firstCluster + entry.clusterCount; ++c)
             {
                 const SphereCluster &cluster = clusters_[c];
-                if (entry.clusterCount > 1 && squaredDistance(scratch.geometry.clusterCentres[c]) > cluster.radius * cluster.radius)
+                if (entry.clusterCount > 1 &&
+                    squaredDistance(scratch.geometry.clusterCentres[c]) > cluster.radius * cluster.radius)
                     continue;
                 for (std::uint32_t i = cluster.firstSphere; i < cluster.firstSphere + cluster.sphereCount; ++i)
                     if (squaredDistance(scratch.geometry.sphereCentres[i]) <= spheres_[i].radius * spheres_[i].radius)
@@ -897,59 +902,8 @@ namespace burstar
             }
             return false;
         };
-        auto touchesBox = [&](std::int32_t b)
-        {
-            const BoxObstacle &box = boxes_[static_cast<std::size_t>(b)];
-            if (box.axisAligned)
-                return touches([&box](const Eigen::Vector3d &p)
-                               { return kernels::pointAlignedBoxSquaredDistance(p, box.centre, box.halfExtents); },
-                               box.obstacle);
-            return touches(
-                [&box](const Eigen::Vector3d &p)
-                { return kernels::pointBoxSquaredDistance(p, box.worldToLocal, box.centre, box.halfExtents); },
-                box.obstacle);
-        };
-        auto touchesSphere = [&](std::int32_t s)
-        {
-            const SphereObstacle &sphere = sphereObstacles_[static_cast<std::size_t>(s)];
-            return touches([&sphere](const Eigen::Vector3d &p)
-                           { return kernels::pointSphereSquaredDistance(p, sphere.centre, sphere.radius); },
-                           sphere.obstacle);
-        };
-        auto touchesCylinder = [&](std::int32_t c)
-        {
-            const CylinderObstacle &cylinder = cylinders_[static_cast<std::size_t>(c)];
-            return touches(
-                [&cylinder](const Eigen::Vector3d &p)
-                {
-                    return kernels::pointCylinderSquaredDistance(p, cylinder.worldToLocal, cylinder.centre,
-                                                                 cylinder.radius, cylinder.halfLength);
-                },
-                cylinder.obstacle);
-        };
-
-        if (entry.sphereCount > 0)
-        {
-            const std::int32_t guess = scratch.nearestObstacle[index];
-            if (guess >= 0)
-            {
-                const ObstacleEntry &obstacle = obstacles_[static_cast<std::size_t>(guess)];
-                const bool hit = obstacle.type == ShapeType::Box    ? touchesBox(obstacle.index) :
-                                 obstacle.type == ShapeType::Sphere ? touchesSphere(obstacle.index) :
-                                                                      touchesCylinder(obstacle.index);
-                if (hit)
-                    return true;
-            }
-            for (std::int32_t b : entry.boxes)
-                if (boxes_[static_cast<std::size_t>(b)].obstacle != guess && touchesBox(b))
-                    return true;
-            for (std::int32_t s : entry.spheres)
-                if (sphereObstacles_[static_cast<std::size_t>(s)].obstacle != guess && touchesSphere(s))
-                    return true;
-            for (std::int32_t c : entry.cylinders)
-                if (cylinders_[static_cast<std::size_t>(c)].obstacle != guess && touchesCylinder(c))
-                    return true;
-        }
+        if (entry.sphereCount > 0 && visitKernelObstacles(entry, scratch.nearestObstacle[index], touches))
+            return true;
         for (std::uint32_t k = entry.sphereCount; k < entry.sphereCount + entry.solidCount; ++k)
         {
             const Part solid = part(scratch.geometry, entry, k);
@@ -1006,7 +960,8 @@ namespace burstar
                     const SphereCluster &clusterA = clusters_[ca];
                     const SphereCluster &clusterB = clusters_[cb];
                     const double reach = best + clusterA.radius + clusterB.radius;
-                    if ((scratch.geometry.clusterCentres[ca] - scratch.geometry.clusterCentres[cb]).squaredNorm() >= reach * reach)
+                    if ((scratch.geometry.clusterCentres[ca] - scratch.geometry.clusterCentres[cb]).squaredNorm() >=
+                        reach * reach)
                         continue;
                     for (std::uint32_t i = clusterA.firstSphere; i < clusterA.firstSphere + clusterA.sphereCount; ++i)
                         for (std::uint32_t j = clusterB.firstSphere; j < clusterB.firstSphere + clusterB.sphereCount;
@@ -1014,7 +969,8 @@ namespace burstar
                         {
                             const double radii = spheres_[i].radius + spheres_[j].radius;
                             const double limit = best + radii;
-                            const double squared = (scratch.geometry.sphereCentres[i] - scratch.geometry.sphereCentres[j]).squaredNorm();
+                            const double squared =
+                                (scratch.geometry.sphereCentres[i] - scratch.geometry.sphereCentres[j]).squaredNorm();
                             if (squared < limit * limit)
                             {
                                 best = std::sqrt(squared) - radii;
@@ -1108,14 +1064,16 @@ namespace burstar
                     const SphereCluster &clusterA = clusters_[ca];
                     const SphereCluster &clusterB = clusters_[cb];
                     const double reach = clusterA.radius + clusterB.radius;
-                    if ((scratch.geometry.clusterCentres[ca] - scratch.geometry.clusterCentres[cb]).squaredNorm() > reach * reach)
+                    if ((scratch.geometry.clusterCentres[ca] - scratch.geometry.clusterCentres[cb]).squaredNorm() >
+                        reach * reach)
                         continue;
                     for (std::uint32_t i = clusterA.firstSphere; i < clusterA.firstSphere + clusterA.sphereCount; ++i)
                         for (std::uint32_t j = clusterB.firstSphere; j < clusterB.firstSphere + clusterB.sphereCount;
                              ++j)
                         {
                             const double radii = spheres_[i].radius + spheres_[j].radius;
-                            if ((scratch.geometry.sphereCentres[i] - scratch.geometry.sphereCentres[j]).squaredNorm() <= radii * radii)
+                            if ((scratch.geometry.sphereCentres[i] - scratch.geometry.sphereCentres[j]).squaredNorm() <=
+                                radii * radii)
                                 return true;
                         }
                 }
@@ -1204,8 +1162,8 @@ namespace burstar
                     // One square root per link: the farthest centre decides.
                     double farthest = 0.0;
                     for (std::uint32_t c = 0; c < entry.farthestCount; ++c)
-                        farthest = std::max(farthest,
-                                            (geometry.sphereCentres[candidate[c]] - point).cross(direction).squaredNorm());
+                        farthest = std::max(
+                            farthest, (geometry.sphereCentres[candidate[c]] - point).cross(direction).squaredNorm());
                     linkRadius = std::sqrt(farthest) + entry.commonRadius;
                 }
                 else
@@ -1237,7 +1195,7 @@ namespace burstar
         const LinkEntry &entry = links_[index];
         double best = cap;
         // As in linkDistance: squared distances against (best + radius)^2, a square root only on improvement.
-        auto visit = [&](const auto &squaredDistance) -> bool
+        auto visit = [&](const auto &squaredDistance, std::int32_t) -> bool
         {
             const double linkReach = best + entry.boundRadius;
             if (squaredDistance(bound) >= linkReach * linkReach)
@@ -1266,55 +1224,10 @@ namespace burstar
             }
             return false;
         };
-        if (world)
-        {
-            auto visitBox = [&](std::int32_t b)
-            {
-                const BoxObstacle &box = boxes_[static_cast<std::size_t>(b)];
-                if (box.axisAligned)
-                    return visit([&box](const Eigen::Vector3d &p)
-                                 { return kernels::pointAlignedBoxSquaredDistance(p, box.centre, box.halfExtents); });
-                return visit([&box](const Eigen::Vector3d &p)
-                             { return kernels::pointBoxSquaredDistance(p, box.worldToLocal, box.centre, box.halfExtents); });
-            };
-            auto visitSphere = [&](std::int32_t o)
-            {
-                const SphereObstacle &sphere = sphereObstacles_[static_cast<std::size_t>(o)];
-                return visit([&sphere](const Eigen::Vector3d &p)
-                             { return kernels::pointSphereSquaredDistance(p, sphere.centre, sphere.radius); });
-            };
-            auto visitCylinder = [&](std::int32_t c)
-            {
-                const CylinderObstacle &cylinder = cylinders_[static_cast<std::size_t>(c)];
-                return visit(
-                    [&cylinder](const Eigen::Vector3d &p)
-                    {
-                        return kernels::pointCylinderSquaredDistance(p, cylinder.worldToLocal, cylinder.centre,
-                                                                     cylinder.radius, cylinder.halfLength);
-                    });
-            };
-            // The obstacle the clearance queries found nearest to this link first: the bound it gives prunes
-            // most others.
-            const std::int32_t guess = scratch.nearestObstacle[index];
-            if (guess >= 0)
-            {
-                const ObstacleEntry &obstacle = obstacles_[static_cast<std::size_t>(guess)];
-                const bool touched = obstacle.type == ShapeType::Box    ? visitBox(obstacle.index) :
-                                     obstacle.type == ShapeType::Sphere ? visitSphere(obstacle.index) :
-                                                                          visitCylinder(obstacle.index);
-                if (touched)
-                    return 0.0;
-            }
-            for (const std::int32_t b : entry.boxes)
-                if (boxes_[static_cast<std::size_t>(b)].obstacle != guess && visitBox(b))
-                    return 0.0;
-            for (const std::int32_t o : entry.spheres)
-                if (sphereObstacles_[static_cast<std::size_t>(o)].obstacle != guess && visitSphere(o))
-                    return 0.0;
-            for (const std::int32_t c : entry.cylinders)
-                if (cylinders_[static_cast<std::size_t>(c)].obstacle != guess && visitCylinder(c))
-                    return 0.0;
-        }
+        // The obstacle the clearance queries found nearest to this link first: the bound it gives prunes most
+        // others.
+        if (world && visitKernelObstacles(entry, scratch.nearestObstacle[index], visit))
+            return 0.0;
         if (!selfJoint)
             return best;
 
@@ -1443,7 +1356,8 @@ namespace burstar
                     placeCentres(base, e);
                 }
             }
-            std::fill(scratch.baseDistance.begin() + static_cast<long>(changed), scratch.baseDistance.end(), -kInfinity);
+            std::fill(scratch.baseDistance.begin() + static_cast<long>(changed), scratch.baseDistance.end(),
+                      -kInfinity);
             std::fill(scratch.baseDistanceCap.begin() + static_cast<long>(changed), scratch.baseDistanceCap.end(),
                       -kInfinity);
             std::fill(scratch.baseReach.begin(), scratch.baseReach.end(), -1.0);

@@ -51,7 +51,8 @@ namespace burstar
         std::vector<double> basePairDistance;        ///< per self pair, remembered like baseDistance
         std::vector<double> basePairCap;
         std::vector<double> baseReach;               ///< per link and joint, how far it moves per radian; < 0 unknown
-        std::vector<char> baseUnmovedState;          ///< per joint: what it does not move, 0 unknown, 1 free, 2 touching
+        /// Per joint: what it does not move, 0 unknown, 1 free, 2 touching.
+        std::vector<char> baseUnmovedState;
         // Per-sweep work arrays.
         std::vector<Eigen::Vector3d> sweepBound, sweepClusters, sweepSpheres;
         std::vector<double> sweepOffsets;            ///< per sample, the joint's motion from the base
@@ -286,6 +287,11 @@ namespace burstar
         bool linkDistanceFcl(const CollisionScratch &scratch, std::size_t index, double stopBelow, double &best,
                              Nearest &nearest) const;
         bool linkContact(CollisionScratch &scratch, std::size_t index) const;
+        // Calls visit(squaredDistance, obstacle) for each sphere, box and cylinder obstacle the link can touch,
+        // guess (an obstacle id, or -1) first, until a call returns true; squaredDistance(p) is the closed-form
+        // squared distance from point p to the obstacle (0 inside). True when a call did.
+        template <class Visit>
+        bool visitKernelObstacles(const LinkEntry &entry, std::int32_t guess, Visit &&visit) const;
         double pairDistance(const CollisionScratch &scratch, const SelfPair &pair, double threshold) const;
         bool pairContact(CollisionScratch &scratch, const SelfPair &pair) const;
         void resizeScratch(CollisionScratch &scratch) const;
