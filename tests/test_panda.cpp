@@ -12,6 +12,7 @@
 #include "burstar/robot/urdf_loader.h"
 #include "burstar/search/bur_primitives.h"
 #include "burstar/search/lattice.h"
+#include "spine_check.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -38,56 +39,38 @@ protected:
 TEST_F(PandaPlanning, NoBurSuccessorIsInSelfOrWorldCollision)
 {
     // Many expansions of a real search (the joint-distance heuristic explores widely), and every certified
-    // spine from each of them re-checked densely against the world and the SRDF's self-collision pairs.
-    auto problem = loadPanda("box_panda", "0001");
-    const auto si = problem.setup->getSpaceInformation();
-    auto planner = std::make_shared<burstar::BurARAstar>(si);
-    planner->setHeuristic("joint");
-    planner->setEpsilon(50.0);
-    planner->setRepairTime(0.0);
-    planner->setMaxStates(30000);
-    planner->recordExpansions(true);
-    problem.setup->setPlanner(planner);
-    problem.setup->setup();
-    problem.setup->solve(20.0);
-    const auto expanded = planner->expandedStates();
-    ASSERT_GT(expanded.size(), 100u);
-
-    burstar::JointVectorMap map(si->getStateSpace());
-    burstar::BurPrimitives burs(si, *problem.checker, map, {});
-    burstar::JointLattice lattice;
-    burstar::JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0)};
-    std::vector<burstar::Move> moves;
-    std::size_t certified = 0, selfLimited = 0;
-    const std::size_t stride = std::max<std::size_t>(1, expanded.size() / 400);
-    for (std::size_t e = 0; e < expanded.size(); e += stride)
+    // spine from each of them re-checked densely against the world and the SRDF's self-collision pairs: the
+    // paper's one-layer burs and generalized burs of five layers.
+    for (const int layers : {1, 5})
     {
-        const auto &q = expanded[e];
-        lattice.reset(joints, q.data(), planner->getPrimitiveLength());
-        moves.clear();
-        burs.moves(q.data(), lattice, moves);
-        const auto &report = burs.lastReport();
-        for (const burstar::Move &move : moves)
-        {
-            if (!move.certified)
-                continue;
-            ++certified;
-            if (!report.selfClearance.empty() && report.selfClearance[move.joint] < report.clearance)
-                ++selfLimited;
-            const double length = move.steps * lattice.spacing(move.joint);
-            const int samples = 1 + int(std::abs(length) / 0.002);
-            std::vector<double> s = q;
-            for (int k = 1; k <= samples; ++k)
-            {
-                s[move.joint] = q[move.joint] + length * k / samples;
-                ASSERT_TRUE(problem.checker->isCollisionFree(s.data()))
-                    << "spine of joint " << move.joint << " by " << length << " rad from expansion " << e;
-            }
-        }
+        const std::string what = "box_panda 0001, layers " + std::to_string(layers);
+        SCOPED_TRACE(what);
+        auto problem = loadPanda("box_panda", "0001");
+        const auto si = problem.setup->getSpaceInformation();
+        auto planner = std::make_shared<burstar::BurARAstar>(si);
+        planner->setHeuristic("joint");
+        planner->setEpsilon(50.0);
+        planner->setRepairTime(0.0);
+        planner->setMaxStates(30000);
+        planner->setBurLayers(layers);
+        planner->recordExpansions(true);
+        problem.setup->setPlanner(planner);
+        problem.setup->setup();
+        problem.setup->solve(20.0);
+        const auto expanded = planner->expandedStates();
+        ASSERT_GT(expanded.size(), 100u);
+
+        burstar::BurPrimitives::Options options;
+        options.layers = layers;
+        const auto checked = burstar::test::checkSpinesDensely(si, *problem.checker, expanded,
+                                                               planner->getPrimitiveLength(), options, 400, what);
+        ASSERT_TRUE(checked.passed);
+        EXPECT_GT(checked.certified, 100u);
+        // The self-distance bound must actually have been in force somewhere, or this test proves little.
+        EXPECT_GT(checked.selfLimited, 0u);
+        if (layers > 1)
+            EXPECT_GT(checked.layeredSpines, 0u) << "no spine got a second layer: the test proves nothing";
     }
-    EXPECT_GT(certified, 100u);
-    // The self-distance bound must actually have been in force somewhere, or this test proves little.
-    EXPECT_GT(selfLimited, 0u);
 }
 
 TEST_F(PandaPlanning, DefaultBurARAstarSolvesDevelopmentProblems)
@@ -123,38 +106,32 @@ TEST_F(PandaPlanning, InAnEmptySceneSpinesAreBoundedBySelfCollision)
             return request;
         }());
     const auto si = problem.setup->getSpaceInformation();
-    burstar::JointVectorMap map(si->getStateSpace());
-    burstar::BurPrimitives burs(si, *problem.checker, map, {});
-    burstar::JointLattice lattice;
-    burstar::JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0)};
+    const burstar::JointVectorMap &map = problem.checker->jointMap();
     auto sampler = si->allocStateSampler();
     ob::ScopedState<> state(si);
-    std::vector<burstar::Move> moves;
-    std::size_t spines = 0;
+    std::vector<std::vector<double>> samples;
     for (int sample = 0; sample < 300; ++sample)
     {
         do
             sampler->sampleUniform(state.get());
         while (!si->isValid(state.get()));
-        const std::vector<double> q = map.toVector(state.get());
-        lattice.reset(joints, q.data(), 4.0 * M_PI / 180.0);
-        moves.clear();
-        burs.moves(q.data(), lattice, moves);
-        for (const burstar::Move &move : moves)
-        {
-            if (!move.certified)
-                continue;
-            ++spines;
-            const double length = move.steps * lattice.spacing(move.joint);
-            const int samples = 1 + int(std::abs(length) / 0.002);
-            std::vector<double> s = q;
-            for (int k = 1; k <= samples; ++k)
-            {
-                s[move.joint] = q[move.joint] + length * k / samples;
-                ASSERT_TRUE(problem.checker->isCollisionFree(s.data()))
-                    << "spine of joint " << move.joint << " by " << length << " rad, sample " << sample;
-            }
-        }
+        samples.push_back(map.toVector(state.get()));
+    }
+    std::size_t spines = 0;
+    for (const int layers : {1, 5})
+    {
+        // With no obstacles there is nothing to layer against: the half-space bound is +inf and only the
+        // self-distance bound limits the spine, layers or not.
+        burstar::BurPrimitives::Options options;
+        options.layers = layers;
+        const auto checked = burstar::test::checkSpinesDensely(si, *problem.checker, samples, 4.0 * M_PI / 180.0,
+                                                               options, samples.size(),
+                                                               "empty scene, layers " + std::to_string(layers));
+        ASSERT_TRUE(checked.passed);
+        if (layers == 1)
+            spines = checked.certified;
+        else
+            EXPECT_EQ(checked.certified, spines);
     }
     EXPECT_GT(spines, 1000u);
 }

@@ -16,6 +16,7 @@
 #include "burstar/robot/urdf_loader.h"
 #include "burstar/search/bur_primitives.h"
 #include "burstar/search/lattice.h"
+#include "spine_check.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -147,56 +148,39 @@ TEST_F(PaperScenarios, SevenDofFirstSolutionsAtEveryPrimitiveLengthWithTheDefaul
 TEST_F(PaperScenarios, EveryBurSuccessorIsCollisionFreeAlongItsWholeEdge)
 {
     // Replays the planner's successor generator on every state the search expanded and re-checks each
-    // certified spine densely with the exact checker.
-    for (const int dof : {2, 7})
-        for (int scene = 1; scene <= 3; ++scene)
-        {
-            SCOPED_TRACE(std::to_string(dof) + "-DoF scene " + std::to_string(scene));
-            auto problem = loadScenario(dof, scene);
-            auto planner = std::make_shared<burstar::BurARAstar>(problem.setup->getSpaceInformation());
-            planner->setPrimitiveLength(8 * M_PI / 180.0);
-            planner->setEpsilon(dof == 2 ? 10.0 : 50.0);
-            planner->setRepairTime(0.0);
-            planner->setMaxStates(dof == 2 ? 100000 : 20000);
-            planner->recordExpansions(true);
-            problem.setup->setPlanner(planner);
-            problem.setup->setup();
-            problem.setup->solve(30.0);
-            const auto expanded = planner->expandedStates();
-            ASSERT_FALSE(expanded.empty());
-
-            const auto si = problem.setup->getSpaceInformation();
-            burstar::JointVectorMap map(si->getStateSpace());
-            burstar::BurPrimitives burs(si, *problem.checker, map, {});
-            burstar::JointLattice lattice;
-            burstar::JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0)};
-            std::vector<burstar::Move> moves;
-            std::size_t certified = 0;
-            const std::size_t stride = std::max<std::size_t>(1, expanded.size() / 300);
-            for (std::size_t e = 0; e < expanded.size(); e += stride)
+    // certified spine densely with the exact checker; with one layer (the paper's bur) and with generalized
+    // burs of five layers, each on the states of a search made with the same setting.
+    for (const int layers : {1, 5})
+        for (const int dof : {2, 7})
+            for (int scene = 1; scene <= 3; ++scene)
             {
-                const auto &q = expanded[e];
-                lattice.reset(joints, q.data(), planner->getPrimitiveLength());
-                moves.clear();
-                burs.moves(q.data(), lattice, moves);
-                for (const burstar::Move &move : moves)
-                {
-                    if (!move.certified)
-                        continue;
-                    ++certified;
-                    const double length = move.steps * lattice.spacing(move.joint);
-                    const int samples = 1 + int(std::abs(length) / 0.002);
-                    std::vector<double> s = q;
-                    for (int k = 1; k <= samples; ++k)
-                    {
-                        s[move.joint] = q[move.joint] + length * k / samples;
-                        ASSERT_TRUE(problem.checker->isCollisionFree(s.data()))
-                            << "spine of joint " << move.joint << " by " << length << " rad from expansion " << e;
-                    }
-                }
+                const std::string what =
+                    std::to_string(dof) + "-DoF scene " + std::to_string(scene) + ", layers " + std::to_string(layers);
+                SCOPED_TRACE(what);
+                auto problem = loadScenario(dof, scene);
+                auto planner = std::make_shared<burstar::BurARAstar>(problem.setup->getSpaceInformation());
+                planner->setPrimitiveLength(8 * M_PI / 180.0);
+                planner->setEpsilon(dof == 2 ? 10.0 : 50.0);
+                planner->setRepairTime(0.0);
+                planner->setMaxStates(dof == 2 ? 100000 : 20000);
+                planner->setBurLayers(layers);
+                planner->recordExpansions(true);
+                problem.setup->setPlanner(planner);
+                problem.setup->setup();
+                problem.setup->solve(30.0);
+                const auto expanded = planner->expandedStates();
+                ASSERT_FALSE(expanded.empty());
+
+                burstar::BurPrimitives::Options options;
+                options.layers = layers;
+                const auto checked =
+                    burstar::test::checkSpinesDensely(problem.setup->getSpaceInformation(), *problem.checker,
+                                                      expanded, planner->getPrimitiveLength(), options, 300, what);
+                ASSERT_TRUE(checked.passed);
+                EXPECT_GT(checked.certified, 0u);
+                if (layers > 1 && dof == 7)
+                    EXPECT_GT(checked.layeredSpines, 0u) << "no spine got a second layer: the test proves nothing";
             }
-            EXPECT_GT(certified, 0u);
-        }
 }
 
 TEST_F(PaperScenarios, ReturnedPathsPassAFineMotionCheckAndRepeat)

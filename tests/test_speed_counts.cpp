@@ -8,6 +8,7 @@
 #include <limits>
 #include <new>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -309,13 +310,18 @@ TEST_F(SpeedCounts, SteadyStateExpansionsAllocateNothingButLatticeGrowth)
     // JointLatticeGraph::successors on 7-DoF states in breadth-first order, BurPrimitives' clearance query and
     // edge checks included. After a warm-up only the lattice's (and the edge caches') amortised growth may
     // allocate: a few times per doubling, nothing per expansion.
-    for (const bool burs : {true, false})
+    // Generalized burs (five layers) too: their half-spaces and layer geometry are sized once.
+    for (const int layers : {1, 5, 0})
     {
-        SCOPED_TRACE(burs ? "BurPrimitives" : "FixedPrimitives");
+        const bool burs = layers > 0;
+        const std::string name = burs ? "BurPrimitives, " + std::to_string(layers) + " layers" : "FixedPrimitives";
+        SCOPED_TRACE(name);
         PlanningProblem problem = loadPlanar(7, 3);
         const ob::SpaceInformationPtr &si = problem.setup->getSpaceInformation();
         si->setup();
-        BurPrimitives bur(si, *problem.checker, problem.checker->jointMap(), {});
+        BurPrimitives::Options burOptions;
+        burOptions.layers = std::max(layers, 1);
+        BurPrimitives bur(si, *problem.checker, problem.checker->jointMap(), burOptions);
         FixedPrimitives fixed;
         JointLatticeGraph graph(si, problem.checker->jointMap(), burs ? static_cast<SuccessorGenerator &>(bur) : fixed);
         JointLatticeGraph::Options options;
@@ -342,7 +348,7 @@ TEST_F(SpeedCounts, SteadyStateExpansionsAllocateNothingButLatticeGrowth)
         const long allocations = allocationCount.load();
         const double growth = std::log2(double(graph.stateCount()) / double(statesBefore));
         RecordProperty("allocations", static_cast<int>(allocations));
-        std::cout << (burs ? "BurPrimitives" : "FixedPrimitives") << ": " << allocations << " allocations in "
+        std::cout << name << ": " << allocations << " allocations in "
                   << measured << " expansions (" << double(allocations) / measured << " per expansion), lattice "
                   << statesBefore << " -> " << graph.stateCount() << " states, "
                   << graph.lattice().bytesPerState() + double(ARAStar::bytesPerState()) << " bytes per state\n";

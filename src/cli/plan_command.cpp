@@ -11,6 +11,7 @@
 #include "burstar/error.h"
 #include "burstar/planner_registry.h"
 #include "burstar/planners/arastar_planner.h"
+#include "burstar/planners/bur_arastar.h"
 #include "burstar/problem/planning_problem.h"
 #include "commands.h"
 #include "endpoint_check.h"
@@ -32,8 +33,10 @@ namespace burstar::cli
             "\n"
             "Solves one planning problem and prints a JSON object:\n"
             "  {\"planner\", \"status\", \"solved\", \"first_solution_time\", \"first_solution_expansions\",\n"
-            "   \"final_expansions\", \"final_epsilon\", \"state_checks\", \"distance_queries\", \"path_length\",\n"
-            "   \"path\": [[q...], ...]}\n"
+            "   \"final_expansions\", \"final_epsilon\", \"state_checks\", \"distance_queries\",\n"
+            "   BurARAstar only: \"bur_spine_moves\", \"bur_spine_cells\", \"bur_fallback_moves\",\n"
+            "   \"bur_layer_evaluations\", \"bur_layered_spines\", \"bur_layer_cells\";\n"
+            "   \"path_length\", \"path\": [[q...], ...]}\n"
             "Times are in seconds; counts are null for planners that have none (RRTConnect, ...).\n"
             "Exit status: 0 solved, 1 bad input, 2 wrong usage, 3 no solution found.\n"
             "\n"
@@ -239,6 +242,17 @@ namespace burstar::cli
             json.null();
         json.member("state_checks", static_cast<unsigned long long>(problem.checker->collisionChecks()));
         json.member("distance_queries", static_cast<unsigned long long>(problem.checker->distanceQueries()));
+        // BurARAstar's successor counts: spine moves, their cells, the generalized layers.
+        if (const auto *bur = dynamic_cast<const BurARAstar *>(planner.get()); bur && bur->burPrimitives())
+        {
+            const BurPrimitives &burs = *bur->burPrimitives();
+            json.member("bur_spine_moves", static_cast<unsigned long long>(burs.spineMoves()));
+            json.member("bur_spine_cells", static_cast<unsigned long long>(burs.spineCells()));
+            json.member("bur_fallback_moves", static_cast<unsigned long long>(burs.fallbackMoves()));
+            json.member("bur_layer_evaluations", static_cast<unsigned long long>(burs.layerEvaluations()));
+            json.member("bur_layered_spines", static_cast<unsigned long long>(burs.layeredSpines()));
+            json.member("bur_layer_cells", static_cast<unsigned long long>(burs.layerCells()));
+        }
         json.key("path_length");
         if (solved)
             json.value(setup.getSolutionPath().length());

@@ -22,6 +22,10 @@ namespace burstar
 
         std::atomic<std::uint64_t> nextWorldId{0};
 
+        // A separating plane is recorded only for a point at least this far outside the obstacle, so that
+        // rounding cannot tilt its normal.
+        constexpr double kPlaneMinimumDistance = 1e-9;
+
         // Links with more spheres than this are split into clusters of kClusterSize.
         constexpr std::size_t kSingleClusterLimit = 6;
         constexpr std::size_t kClusterSize = 4;
@@ -329,6 +333,16 @@ namespace burstar
             }
         }
         partnerFirst_.push_back(static_cast<std::uint32_t>(partners_.size()));
+
+        // Half-space slots of generalized burs: per link, every sphere and solid against every obstacle it is
+        // checked against.
+        firstHalfSpace_.resize(links_.size() + 1);
+        for (std::size_t e = 0; e < links_.size(); ++e)
+        {
+            firstHalfSpace_[e] = static_cast<std::uint32_t>(halfSpaceCount_);
+            halfSpaceCount_ += std::size_t(links_[e].sphereCount + links_[e].solidCount) * links_[e].obstacles.size();
+        }
+        firstHalfSpace_[links_.size()] = static_cast<std::uint32_t>(halfSpaceCount_);
 
         spheresOnly_ = solids_.empty();
         // Sweeps place spheres only; a robot with boxes or cylinders is checked state by state.
@@ -1177,6 +1191,88 @@ namespace burstar
                 return true;
         }
         return false;
+    }
+
+    double CollisionWorld::linkHalfSpaceDistance(RobotGeometry &geometry, std::size_t index,
+                                                 const Eigen::Vector4d *planes) const
+    {
+        placeCentres(geometry, index);
+        const LinkEntry &entry = links_[index];
+        const std::size_t obstacles = entry.obstacles.size();
+        const Eigen::Vector4d *plane = planes + firstHalfSpace_[index];
+        double best = kInfinity;
+        const auto bound = [&](const Eigen::Vector3d &c, double radius)
+        {
+            for (std::size_t o = 0; o < obstacles; ++o, ++plane)
+            {
+                const Eigen::Vector4d &h = *plane;
+                best = std::min(best, h[0] * c.x() + h[1] * c.y() + h[2] * c.z() - h[3] - radius);
+            }
+        };
+        for (std::uint32_t i = entry.firstSphere; i < entry.firstSphere + entry.sphereCount; ++i)
+            bound(geometry.sphereCentres[i], spheres_[i].radius);
+        const Eigen::Isometry3d &pose = geometry.poses[static_cast<std::size_t>(entry.link)];
+        for (std::uint32_t i = entry.firstSolid; i < entry.firstSolid + entry.solidCount; ++i)
+            bound(transformPoint(pose, solids_[i].pose.translation()), solids_[i].boundRadius);
+        return best;
+    }
+
+    void CollisionWorld::separatingHalfSpaces(const double *q, RobotGeometry &geometry, Eigen::Vector4d *planes,
+                                              double *linkBound) const
+    {
+        resizeGeometry(geometry);
+        updateKinematics(q, geometry);
+        std::fill(linkBound, linkBound + robot_->linkCount(), kInfinity);
+        for (std::size_t e = 0; e < links_.size(); ++e)
+        {
+            placeCentres(geometry, e);
+            const LinkEntry &entry = links_[e];
+            Eigen::Vector4d *plane = planes + firstHalfSpace_[e];
+            const auto record = [&](const Eigen::Vector3d &c)
+            {
+                for (const std::int32_t o : entry.obstacles)
+                {
+                    // The obstacle's point nearest to c; the obstacle, convex, lies behind the plane through it
+                    // normal to c - O (the projection property of convex sets).
+                    // A centre on or inside the obstacle (a solid's bounding sphere may reach in) has no such
+                    // plane; the closed-form distance is exactly 0 there, where the rounded difference c - O
+                    // need not be, so it decides.
+                    const bool outside = obstacleLowerBound(c, 0.0, o) > kPlaneMinimumDistance;
+                    const Eigen::Vector3d onObstacle = closestObstaclePoint(c, o);
+                    const Eigen::Vector3d away = c - onObstacle;
+                    const double length = away.norm();
+                    if (outside && length > 0.0 && std::isfinite(length))
+                    {
+                        const Eigen::Vector3d n = away / length;
+                        *plane++ = Eigen::Vector4d(n.x(), n.y(), n.z(), n.dot(onObstacle));
+                    }
+                    else
+                        *plane++ = Eigen::Vector4d(0.0, 0.0, 0.0, kInfinity);
+                }
+            };
+            for (std::uint32_t i = entry.firstSphere; i < entry.firstSphere + entry.sphereCount; ++i)
+                record(geometry.sphereCentres[i]);
+            const Eigen::Isometry3d &pose = geometry.poses[static_cast<std::size_t>(entry.link)];
+            for (std::uint32_t i = entry.firstSolid; i < entry.firstSolid + entry.solidCount; ++i)
+                record(transformPoint(pose, solids_[i].pose.translation()));
+            linkBound[static_cast<std::size_t>(entry.link)] = linkHalfSpaceDistance(geometry, e, planes);
+        }
+    }
+
+    double CollisionWorld::halfSpaceDistance(const double *q, const Eigen::Vector4d *planes, RobotGeometry &geometry,
+                                             double *linkBound) const
+    {
+        resizeGeometry(geometry);
+        const std::size_t changed = updateKinematics(q, geometry);
+        double best = kInfinity;
+        for (std::size_t e = 0; e < links_.size(); ++e)
+        {
+            double &bound = linkBound[static_cast<std::size_t>(links_[e].link)];
+            if (e >= changed)
+                bound = linkHalfSpaceDistance(geometry, e, planes);
+            best = std::min(best, bound);
+        }
+        return best;
     }
 
     void CollisionWorld::enclosingRadii(const CollisionScratch &scratch, double *jointRadii, double *linkRadii) const

@@ -1,6 +1,7 @@
 #include "burstar/planners/bur_arastar.h"
 
 #include <cmath>
+#include <string>
 
 #include <ompl/util/Exception.h>
 
@@ -21,6 +22,9 @@ namespace burstar
         planner_params::declareTrueFalse(
             *this, "intermediate_nodes", [this](bool enabled) { setIntermediateNodes(enabled); },
             [this] { return getIntermediateNodes(); });
+        planner_params::declareWholeNumber<int>(
+            *this, "bur_layers", [this](int layers) { setBurLayers(layers); }, [this] { return getBurLayers(); },
+            1, "1:1:10");
         declareParam<double>("clearance_offset", this, &BurARAstar::setClearanceOffset,
                              &BurARAstar::getClearanceOffset, "0.:0.005:0.1");
     }
@@ -39,6 +43,15 @@ namespace burstar
         burOptions_.spineIterations = iterations;
     }
 
+    void BurARAstar::setBurLayers(int layers)
+    {
+        if (layers < 1 || layers > BurPrimitives::kMaxLayers)
+            throw ompl::Exception(getName() + ": bur_layers: expected 1 (the paper's bur) to " +
+                                  std::to_string(BurPrimitives::kMaxLayers) + " (layers of a generalized bur), got " +
+                                  std::to_string(layers));
+        burOptions_.layers = layers;
+    }
+
     void BurARAstar::setClearanceOffset(double metres)
     {
         if (!(metres >= 0.0) || !std::isfinite(metres))
@@ -52,6 +65,7 @@ namespace burstar
         burOptions_.spineIterations = 1;
         burOptions_.linkProfile = false;
         burOptions_.intermediateNodes = false;
+        burOptions_.layers = 1;
     }
 
     std::unique_ptr<SuccessorGenerator> BurARAstar::makeSuccessorGenerator()
@@ -70,6 +84,13 @@ namespace burstar
         }
         auto burs = std::make_unique<BurPrimitives>(si_, *provider, jointMap(), burOptions_);
         burs_ = burs.get();
+        if (burOptions_.layers > 1 && !burs->layered() && !warnedNoLayers_)
+        {
+            OMPL_WARN("%s: bur_layers = %d needs burstar's ClearanceValidityChecker (the half-spaces of its "
+                      "world); with this checker every spine has one layer",
+                      getName().c_str(), burOptions_.layers);
+            warnedNoLayers_ = true;
+        }
         return burs;
     }
 

@@ -6,6 +6,7 @@
 #include <boost/math/constants/constants.hpp>
 
 #include "burstar/collision/clearance_checker.h"
+#include "burstar/collision/collision_world.h"
 #include "burstar/search/lattice.h"
 
 namespace ob = ompl::base;
@@ -16,7 +17,18 @@ namespace burstar
     {
         constexpr double kPi = boost::math::constants::pi<double>();
         constexpr double kInf = std::numeric_limits<double>::infinity();
+        // Taken off every half-space bound: far more than its rounding error, far less than any d_crit.
+        constexpr double kHalfSpaceSlack = 1e-9;
     }  // namespace
+
+    struct BurPrimitives::Layers
+    {
+        const CollisionWorld &world;
+        std::vector<Eigen::Vector4d> planes;  ///< recorded at the root of the current expansion
+        std::vector<double> linkBound;        ///< per robot link, at the geometry's configuration
+        std::vector<double> q;                ///< the end of the current layer
+        RobotGeometry geometry;
+    };
 
     BurPrimitives::BurPrimitives(const ob::SpaceInformationPtr &si, const ClearanceProvider &provider,
                                  const JointVectorMap &map, const Options &options)
@@ -34,6 +46,14 @@ namespace burstar
             revolute_[j] = map.wraps(j) ||
                            (checker_ && j < checker_->robot().dof() &&
                             checker_->robot().joints()[j].type != JointType::Prismatic);
+        // Layers need the half-spaces of burstar's own world; the checker's joint vector is the state's.
+        if (options_.layers > 1 && checker_)
+        {
+            const CollisionWorld &world = checker_->world();
+            layers_.reset(new Layers{world, std::vector<Eigen::Vector4d>(world.halfSpaceCount()),
+                                     std::vector<double>(world.robot().linkCount()),
+                                     std::vector<double>(world.robot().dof()), RobotGeometry()});
+        }
     }
 
     BurPrimitives::~BurPrimitives()
@@ -68,28 +88,66 @@ namespace burstar
         return angle;
     }
 
-    double BurPrimitives::spineLength(std::size_t joint) const
+    double BurPrimitives::worldSpine(std::size_t joint, double clearance, const double *linkDistance,
+                                     double slack) const
     {
         const ClearanceReport &r = report_;
         const bool revolute = revolute_[joint];
-        double length;
         const std::size_t links = r.linkCount();
         if (options_.linkProfile && links > 0 && r.linkRadii.size() == links * r.jointRadii.size())
         {
-            length = kInf;
+            double length = kInf;
             const double *radii = &r.linkRadii[joint * links];
             for (std::size_t k = 0; k < links; ++k)
                 if (radii[k] > 0.0)
-                    length = std::min(length,
-                                      spineAngle(r.linkDistance[k] - options_.clearanceOffset, radii[k], revolute));
+                    length = std::min(length, spineAngle(linkDistance[k] - options_.clearanceOffset - slack,
+                                                         radii[k], revolute));
+            return length;
         }
-        else
-            length = spineAngle(r.clearance - options_.clearanceOffset, r.jointRadii[joint], revolute);
+        return spineAngle(clearance - options_.clearanceOffset - slack, r.jointRadii[joint], revolute);
+    }
+
+    double BurPrimitives::selfSpine(std::size_t joint) const
+    {
         // Self-collision: the links joint j moves turn rigidly about its axis relative to all others, so the
         // same bound holds for the checked pairs that joint j separates.
-        if (!r.selfClearance.empty())
-            length = std::min(length, spineAngle(r.selfClearance[joint], r.jointRadii[joint], revolute));
-        return length;
+        const ClearanceReport &r = report_;
+        if (r.selfClearance.empty())
+            return kInf;
+        return spineAngle(r.selfClearance[joint], r.jointRadii[joint], revolute_[joint]);
+    }
+
+    double BurPrimitives::spineLength(std::size_t joint) const
+    {
+        const ClearanceReport &r = report_;
+        return std::min(worldSpine(joint, r.clearance, r.linkDistance.data(), 0.0), selfSpine(joint));
+    }
+
+    double BurPrimitives::layeredSpine(const double *q, std::size_t joint, int sign, double limit)
+    {
+        // Layer 1 is the root's spine. Each further layer starts where the last ended, at q1, and spends the
+        // half-space lower bound d(q1) <= the true clearance there: the segment [q, q1) is free by the layer
+        // before, q1 and [q1, q2) by the bound, and so on. The root's radii stay valid enclosing radii, since a
+        // motion of joint j alone keeps every point's distance to j's axis.
+        Layers &l = *layers_;
+        const ClearanceReport &r = report_;
+        double t = worldSpine(joint, r.clearance, r.linkDistance.data(), 0.0);
+        const double stopBelow = options_.criticalDistance + options_.clearanceOffset;
+        for (int layer = 1; layer < options_.layers && t < limit; ++layer)
+        {
+            l.q[joint] = q[joint] + sign * t;
+            const double bound = l.world.halfSpaceDistance(l.q.data(), l.planes.data(), l.geometry,
+                                                           l.linkBound.data()) - kHalfSpaceSlack;
+            ++layerEvaluations_;
+            if (!(bound >= stopBelow))
+                break;
+            const double step = worldSpine(joint, bound, l.linkBound.data(), kHalfSpaceSlack);
+            if (!(step > 0.0))
+                break;
+            t += step;
+        }
+        l.q[joint] = q[joint];
+        return t;
     }
 
     void BurPrimitives::moves(const double *q, const JointLattice &lattice, std::vector<Move> &out)
@@ -107,18 +165,41 @@ namespace burstar
 
         const bool useBurs = !report_.stoppedEarly && report_.clearance - options_.clearanceOffset >=
                                                           options_.criticalDistance;
+        // Generalized burs: the separating half-spaces at the root, for the layers of every spine.
+        const bool layered = useBurs && layers_;
+        if (layered)
+        {
+            layers_->world.separatingHalfSpaces(q, layers_->geometry, layers_->planes.data(),
+                                                layers_->linkBound.data());
+            std::copy(q, q + n, layers_->q.begin());
+        }
         const auto &joints = lattice.joints();
         for (std::uint32_t j = 0; j < n; ++j)
         {
-            const double length = useBurs ? spineLength(j) : 0.0;
+            const double firstLayer = useBurs ? spineLength(j) : 0.0;
             const double cell = lattice.spacing(j);
             for (const int sign : {+1, -1})
             {
                 // The spine is open at its free end (distance exactly d_c touches), and closed at a joint limit.
                 const double room = joints.wraps[j] ? kPi : sign > 0 ? joints.upper[j] - q[j] : q[j] - joints.lower[j];
-                const auto byClearance = std::int64_t(std::ceil(std::min(length, 4.0 * kPi) / cell)) - 1;
                 const auto byLimit = std::int64_t(std::floor(room / cell + 1e-9));
-                const std::int64_t cells = std::min(byClearance, byLimit);
+                const auto cellsOf = [&](double spine)
+                { return std::min(std::int64_t(std::ceil(std::min(spine, 4.0 * kPi) / cell)) - 1, byLimit); };
+                double length = firstLayer;
+                std::int64_t cells = cellsOf(length);
+                // Beyond the self-collision bound nothing is certified, so layers stop there too.
+                const double self = layered ? selfSpine(j) : kInf;
+                if (layered && cells < byLimit && firstLayer < self)
+                {
+                    length = std::min(layeredSpine(q, j, sign, std::min({self, room + cell, 4.0 * kPi})), self);
+                    const std::int64_t layeredCells = cellsOf(length);
+                    if (layeredCells > std::max<std::int64_t>(cells, 0))
+                    {
+                        ++layeredSpines_;
+                        layerCells_ += std::uint64_t(layeredCells - std::max<std::int64_t>(cells, 0));
+                    }
+                    cells = layeredCells;
+                }
                 if (cells < 1)
                 {
                     out.push_back({j, sign, false, std::min(length, cell)});
@@ -126,6 +207,7 @@ namespace burstar
                     continue;
                 }
                 ++spineMoves_;
+                spineCells_ += std::uint64_t(cells);
                 if (options_.intermediateNodes)
                     for (std::int64_t k = 1; k < cells; ++k)
                         out.push_back({j, std::int32_t(sign * k), true});

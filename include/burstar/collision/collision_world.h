@@ -138,6 +138,29 @@ namespace burstar
         /// True when some self-collision pair is in contact; returns at the first one.
         bool selfContact(CollisionScratch &scratch) const;
 
+        /// Separating half-spaces for generalized burs. One slot per (robot sphere, obstacle its link is checked
+        /// against) and per (robot box or cylinder, obstacle), in a fixed order: halfSpaceCount() slots in all.
+        std::size_t halfSpaceCount() const { return halfSpaceCount_; }
+
+        /// At configuration q (placed in the caller's geometry, not in any scratch): for every slot, with c the
+        /// centre of the robot sphere (of a box's or cylinder's bounding sphere) and O the point of the obstacle
+        /// nearest to c, the plane through O with normal n = (c - O) / |c - O|. The obstacle is convex (a box,
+        /// sphere or cylinder), so it lies in {x : n.x <= n.O}. Stored as (n, n.O); a centre on or inside the
+        /// obstacle gives no plane, (0, +inf). linkBound (robot link count entries) receives each link's
+        /// halfSpaceDistance at q; pass the same geometry and linkBound to halfSpaceDistance afterwards.
+        void separatingHalfSpaces(const double *q, RobotGeometry &geometry, Eigen::Vector4d *planes,
+                                  double *linkBound) const;
+
+        /// A lower bound on the robot's distance to the world at q from half-spaces recorded at another
+        /// configuration: per link, the minimum over its spheres s and the obstacles o it is checked against of
+        /// n.c_s(q) - n.O - r_s (bounding spheres for boxes and cylinders). Never above the true distance (the
+        /// obstacle lies behind its plane); -inf where a slot has no plane. linkBound (per robot link, +inf for
+        /// links without geometry or obstacles) is updated for the links whose pose differs from the geometry's
+        /// last configuration; the others keep their values. Returns the minimum over all links. Allocates
+        /// nothing once geometry has its sizes.
+        double halfSpaceDistance(const double *q, const Eigen::Vector4d *planes, RobotGeometry &geometry,
+                                 double *linkBound) const;
+
         /// RobotModel::enclosingRadii at the prepared configuration, from the world positions already computed.
         void enclosingRadii(const CollisionScratch &scratch, double *jointRadii, double *linkRadii) const;
 
@@ -272,6 +295,8 @@ namespace burstar
         // whose geometry moved (links_.size() when nothing changed).
         std::size_t updateKinematics(const double *q, RobotGeometry &geometry) const;
         void placeCentres(RobotGeometry &geometry, std::size_t index) const;
+        // One link's half-space bound at the geometry's configuration; places its centres.
+        double linkHalfSpaceDistance(RobotGeometry &geometry, std::size_t index, const Eigen::Vector4d *planes) const;
         // The first robot link whose pose differs between the geometry's configuration and q.
         std::size_t firstChangedLink(const RobotGeometry &geometry, const double *q) const;
         // Makes scratch.geometry the sweep base when that is nearer to q.
@@ -332,6 +357,8 @@ namespace burstar
         std::vector<char> canSweep_;                // per joint
         std::vector<std::uint32_t> farthestCandidates_;  // per LinkEntry: the spheres the enclosing radii look at
         bool spheresOnly_{true};                    // no robot link carries a box or cylinder
+        std::vector<std::uint32_t> firstHalfSpace_;  // per LinkEntry: its first half-space slot
+        std::size_t halfSpaceCount_{0};
         std::size_t worldPairCount_{0};
         std::size_t gjkPairCount_{0};
     };

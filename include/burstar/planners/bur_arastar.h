@@ -12,7 +12,8 @@ namespace burstar
     /// with any other checker the planner uses fixed primitives only, as LatticeARAstar, and says so once.
     ///
     /// Parameters besides ARAStarPlanner's: d_crit [m], spine_iterations (1 = the paper; 0 = the closed-form
-    /// limit), link_profile, intermediate_nodes, clearance_offset [m].
+    /// limit), link_profile, intermediate_nodes, bur_layers (1 = the paper; k > 1 = generalized burs),
+    /// clearance_offset [m].
     class BurARAstar : public ARAStarPlanner
     {
     public:
@@ -26,11 +27,16 @@ namespace burstar
         bool getLinkProfile() const { return burOptions_.linkProfile; }
         void setIntermediateNodes(bool enabled) { burOptions_.intermediateNodes = enabled; }
         bool getIntermediateNodes() const { return burOptions_.intermediateNodes; }
+        /// 1: the paper's single-layer spines; k > 1: generalized burs of up to k layers (k <= 100).
+        void setBurLayers(int layers);
+        int getBurLayers() const { return burOptions_.layers; }
         void setClearanceOffset(double metres);
         double getClearanceOffset() const { return burOptions_.clearanceOffset; }
 
         /// False when the validity checker gives no clearance and the planner runs on fixed primitives.
         bool usesBurs() const { return bursActive_; }
+        /// The successor generator of the last solve (null before one, or without burs): its counters.
+        const BurPrimitives *burPrimitives() const { return burs_; }
 
     protected:
         std::unique_ptr<SuccessorGenerator> makeSuccessorGenerator() override;
@@ -42,5 +48,6 @@ namespace burstar
         const BurPrimitives *burs_{nullptr};
         bool bursActive_{false};
         bool warnedNoClearance_{false};
+        bool warnedNoLayers_{false};
     };
 }  // namespace burstar

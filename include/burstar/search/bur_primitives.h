@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <ompl/base/SpaceInformation.h>
@@ -36,7 +37,17 @@ namespace burstar
             bool linkProfile{false};
             /// Also emit every intermediate cell along a spine, not only its floored end.
             bool intermediateNodes{false};
+            /// 1: one spine per joint and direction, the paper's bur. k > 1: a generalized bur (RGBT-Connect):
+            /// each spine goes on for up to k layers; at the end of a layer the clearance is replaced by a lower
+            /// bound from the separating half-spaces recorded at the root (no new distance query), and the
+            /// next layer's spine uses that bound with the root's radii. Needs burstar's own checker; with any
+            /// other provider only the first layer is used. The whole layered spine stays within the root's
+            /// self-collision bound.
+            int layers{1};
         };
+
+        /// The largest layer count accepted (BurARAstar rejects more).
+        static constexpr int kMaxLayers = 100;
 
         /// The provider is queried on states of si's space, in the dimensions order of map.
         BurPrimitives(const ompl::base::SpaceInformationPtr &si, const ClearanceProvider &provider,
@@ -49,12 +60,28 @@ namespace burstar
         /// Certified spine moves (longer than one cell, not edge-checked) and fallback moves emitted.
         std::uint64_t spineMoves() const { return spineMoves_; }
         std::uint64_t fallbackMoves() const { return fallbackMoves_; }
+        /// Cells of all certified spine moves emitted (their floored ends), for the mean spine length.
+        std::uint64_t spineCells() const { return spineCells_; }
+        /// Generalized burs: half-space lower bounds evaluated (one per layer beyond the first), spines that
+        /// layers made longer than their first layer, and the cells they added.
+        std::uint64_t layerEvaluations() const { return layerEvaluations_; }
+        std::uint64_t layeredSpines() const { return layeredSpines_; }
+        std::uint64_t layerCells() const { return layerCells_; }
+        /// Whether layers beyond the first are in use (layers > 1 and a provider that gives the geometry).
+        bool layered() const { return layers_ != nullptr; }
         /// The last query's report, for tests and pictures.
         const ClearanceReport &lastReport() const { return report_; }
 
     private:
+        struct Layers;  // the half-spaces and the geometry of generalized burs
+
         double spineAngle(double clearance, double radius, bool revolute) const;
         double spineLength(std::size_t joint) const;
+        // The spine bound by the world alone: d / R_j, or with the link profile min_k d_k / R_jk.
+        double worldSpine(std::size_t joint, double clearance, const double *linkDistance, double slack) const;
+        double selfSpine(std::size_t joint) const;
+        // The layered spine of joint j in direction sign from q, within limit (radians).
+        double layeredSpine(const double *q, std::size_t joint, int sign, double limit);
 
         ompl::base::SpaceInformationPtr si_;
         const ClearanceProvider &provider_;
@@ -67,5 +94,10 @@ namespace burstar
         std::uint64_t distanceQueries_{0};
         std::uint64_t spineMoves_{0};
         std::uint64_t fallbackMoves_{0};
+        std::uint64_t spineCells_{0};
+        std::uint64_t layerEvaluations_{0};
+        std::uint64_t layeredSpines_{0};
+        std::uint64_t layerCells_{0};
+        std::unique_ptr<Layers> layers_;
     };
 }  // namespace burstar
