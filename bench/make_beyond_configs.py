@@ -26,6 +26,9 @@ VARIANTS = [
     ("Bur_joint_intermediate", {"heuristic": "joint", "intermediate_nodes": 1}),
     ("Bur_experience", {}),
     ("Bur_experience_all", {"link_profile": 1, "spine_iterations": 0, "intermediate_nodes": 1}),
+    # generalized burs (issue 9, item 2): five layers per spine, with each heuristic
+    ("Bur_joint_layers5", {"heuristic": "joint", "bur_layers": 5}),
+    ("Bur_experience_layers5", {"bur_layers": 5}),
 ]
 
 

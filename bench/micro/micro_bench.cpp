@@ -10,6 +10,10 @@
 //    anchored at the state, so that no edge is known yet: an upper bound on one expansion. It includes the
 //    lattice reset, which GraphReset measures alone.
 //
+// BurMoves / BurMovesLayers5: BurPrimitives::moves alone with one layer (the paper's bur) and with generalized burs of
+// five layers; HalfSpaces: the separating half-spaces of every (sphere, obstacle) pair that a generalized bur records
+// at its root (all tangent, the costliest setting).
+//
 // IdealNarrowphase is the floor a clearance query is compared with: only the FCL distance calls it cannot avoid,
 // one per link (the link's nearest shape-obstacle pair, found beforehand), on precomputed poses.
 #include <algorithm>
@@ -29,6 +33,7 @@
 #include "burstar/search/arastar.h"
 #include "burstar/search/bur_primitives.h"
 #include "burstar/search/joint_lattice_graph.h"
+#include "burstar/search/lattice.h"
 #include "micro_scenarios.h"
 
 namespace ob = ompl::base;
@@ -216,6 +221,53 @@ namespace burstar::micro
             return options;
         }
 
+        // BurPrimitives::moves alone on a freshly anchored lattice: the clearance query and the spines, with one
+        // layer (the paper's bur) or with generalized burs of `layers` layers (half-spaces and their bounds).
+        void burMoves(benchmark::State &state, std::size_t index, int layers)
+        {
+            const MicroScenario &s = scenario(index);
+            BurPrimitives::Options options;
+            options.criticalDistance = s.criticalDistance;
+            options.layers = layers;
+            BurPrimitives burs(spaceInformation(s), *s.problem.checker, s.problem.checker->jointMap(), options);
+            const JointVectorMap &map = s.problem.checker->jointMap();
+            JointLattice lattice;
+            JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0)};
+            std::vector<Move> moves;
+            std::size_t i = 0;
+            for (auto _ : state)
+            {
+                lattice.reset(joints, s.states[i].data(), s.primitiveLength);
+                moves.clear();
+                burs.moves(s.states[i].data(), lattice, moves);
+                benchmark::DoNotOptimize(moves.data());
+                i = (i + 1) % s.states.size();
+            }
+            const double n = double(state.iterations());
+            state.counters["spine_cells"] = double(burs.spineCells()) / n;
+            state.counters["layer_evaluations"] = double(burs.layerEvaluations()) / n;
+            setStateCounters(state, s.states.size());
+        }
+
+        // The half-spaces of every (sphere, obstacle) pair at a state: what a generalized bur adds at its root.
+        void halfSpaces(benchmark::State &state, std::size_t index)
+        {
+            const MicroScenario &s = scenario(index);
+            const CollisionWorld &world = s.problem.checker->world();
+            std::vector<Eigen::Vector4d> planes(world.halfSpaceCount());
+            std::vector<double> linkBound(world.robot().linkCount());
+            RobotGeometry geometry;
+            std::size_t i = 0;
+            for (auto _ : state)
+            {
+                world.separatingHalfSpaces(s.states[i].data(), geometry, planes.data(), linkBound.data());
+                benchmark::DoNotOptimize(planes.data());
+                i = (i + 1) % s.states.size();
+            }
+            state.counters["pairs"] = double(world.halfSpaceCount());
+            setStateCounters(state, s.states.size());
+        }
+
         void graphReset(benchmark::State &state, std::size_t index)
         {
             const MicroScenario &s = scenario(index);
@@ -392,6 +444,9 @@ namespace burstar::micro
                 benchmark::RegisterBenchmark((name + "IdealNarrowphase").c_str(), idealNarrowphase, index);
                 benchmark::RegisterBenchmark((name + "EdgeCheck").c_str(), edgeCheck, index);
                 benchmark::RegisterBenchmark((name + "GraphReset").c_str(), graphReset, index);
+                benchmark::RegisterBenchmark((name + "BurMoves").c_str(), burMoves, index, 1);
+                benchmark::RegisterBenchmark((name + "BurMovesLayers5").c_str(), burMoves, index, 5);
+                benchmark::RegisterBenchmark((name + "HalfSpaces").c_str(), halfSpaces, index);
                 benchmark::RegisterBenchmark((name + "BurExpansionCold").c_str(), expansionCold, index, true);
                 benchmark::RegisterBenchmark((name + "LatticeExpansionCold").c_str(), expansionCold, index, false);
                 benchmark::RegisterBenchmark((name + "BurSearch").c_str(), search, index, true)

@@ -23,8 +23,8 @@ namespace burstar
         std::atomic<std::uint64_t> nextWorldId{0};
 
         // A separating plane is recorded only for a point at least this far outside the obstacle, so that
-        // rounding cannot tilt its normal.
-        constexpr double kPlaneMinimumDistance = 1e-9;
+        // rounding cannot tilt its normal (BurPrimitives takes 1e-8 m off every half-space bound).
+        constexpr double kPlaneMinimumDistance = 1e-5;
 
         // Links with more spheres than this are split into clusters of kClusterSize.
         constexpr std::size_t kSingleClusterLimit = 6;
@@ -1218,7 +1218,7 @@ namespace burstar
     }
 
     void CollisionWorld::separatingHalfSpaces(const double *q, RobotGeometry &geometry, Eigen::Vector4d *planes,
-                                              double *linkBound) const
+                                              double *linkBound, double tightWithin) const
     {
         resizeGeometry(geometry);
         updateKinematics(q, geometry);
@@ -1227,34 +1227,53 @@ namespace burstar
         {
             placeCentres(geometry, e);
             const LinkEntry &entry = links_[e];
-            Eigen::Vector4d *plane = planes + firstHalfSpace_[e];
-            const auto record = [&](const Eigen::Vector3d &c)
+            const std::size_t obstacles = entry.obstacles.size();
+            Eigen::Vector4d *first = planes + firstHalfSpace_[e];
+            // The obstacle's point O nearest to c; the obstacle, convex, lies behind the plane through O normal
+            // to c - O (the projection property of convex sets). A centre on or inside the obstacle (a solid's
+            // bounding sphere may reach in) has no such plane. Inside, c - O is 0 or rounding noise (~1e-16 m);
+            // beyond kPlaneMinimumDistance that noise tilts the normal by < 1e-10 rad, which moves the plane by
+            // < 1e-9 m across an obstacle of 10 m, below the 1e-8 m that BurPrimitives takes off every bound.
+            const auto plane = [&](const Eigen::Vector3d &c, std::int32_t o, double &distance) -> Eigen::Vector4d
             {
-                for (const std::int32_t o : entry.obstacles)
-                {
-                    // The obstacle's point nearest to c; the obstacle, convex, lies behind the plane through it
-                    // normal to c - O (the projection property of convex sets).
-                    // A centre on or inside the obstacle (a solid's bounding sphere may reach in) has no such
-                    // plane; the closed-form distance is exactly 0 there, where the rounded difference c - O
-                    // need not be, so it decides.
-                    const bool outside = obstacleLowerBound(c, 0.0, o) > kPlaneMinimumDistance;
-                    const Eigen::Vector3d onObstacle = closestObstaclePoint(c, o);
-                    const Eigen::Vector3d away = c - onObstacle;
-                    const double length = away.norm();
-                    if (outside && length > 0.0 && std::isfinite(length))
-                    {
-                        const Eigen::Vector3d n = away / length;
-                        *plane++ = Eigen::Vector4d(n.x(), n.y(), n.z(), n.dot(onObstacle));
-                    }
-                    else
-                        *plane++ = Eigen::Vector4d(0.0, 0.0, 0.0, kInfinity);
-                }
+                const Eigen::Vector3d onObstacle = closestObstaclePoint(c, o);
+                const Eigen::Vector3d away = c - onObstacle;
+                distance = away.norm();
+                if (!(distance > kPlaneMinimumDistance) || !std::isfinite(distance))
+                    return Eigen::Vector4d(0.0, 0.0, 0.0, kInfinity);
+                const Eigen::Vector3d n = away / distance;
+                return Eigen::Vector4d(n.x(), n.y(), n.z(), n.dot(onObstacle));
             };
-            for (std::uint32_t i = entry.firstSphere; i < entry.firstSphere + entry.sphereCount; ++i)
-                record(geometry.sphereCentres[i]);
             const Eigen::Isometry3d &pose = geometry.poses[static_cast<std::size_t>(entry.link)];
-            for (std::uint32_t i = entry.firstSolid; i < entry.firstSolid + entry.solidCount; ++i)
-                record(transformPoint(pose, solids_[i].pose.translation()));
+            const std::uint32_t parts = entry.sphereCount + entry.solidCount;
+            const auto centre = [&](std::uint32_t k) -> Eigen::Vector3d
+            {
+                return k < entry.sphereCount
+                           ? Eigen::Vector3d(geometry.sphereCentres[entry.firstSphere + k])
+                           : transformPoint(pose, solids_[entry.firstSolid + (k - entry.sphereCount)].pose.translation());
+            };
+            geometry.boundCentres[e] = transformPoint(pose, entry.boundCentre);
+            for (std::size_t slot = 0; slot < obstacles; ++slot)
+            {
+                const std::int32_t o = entry.obstacles[slot];
+                // Far from the link's bounding sphere, one plane for the whole link: any plane with the obstacle
+                // behind it bounds every part, and this one keeps every part at least the bounding sphere's
+                // distance away at q.
+                if (tightWithin < kInfinity && parts > 1)
+                {
+                    double distance = 0.0;
+                    const Eigen::Vector4d shared = plane(geometry.boundCentres[e], o, distance);
+                    if (distance - entry.boundRadius > tightWithin && shared[3] < kInfinity)
+                    {
+                        for (std::uint32_t k = 0; k < parts; ++k)
+                            first[std::size_t(k) * obstacles + slot] = shared;
+                        continue;
+                    }
+                }
+                double distance = 0.0;
+                for (std::uint32_t k = 0; k < parts; ++k)
+                    first[std::size_t(k) * obstacles + slot] = plane(centre(k), o, distance);
+            }
             linkBound[static_cast<std::size_t>(entry.link)] = linkHalfSpaceDistance(geometry, e, planes);
         }
     }

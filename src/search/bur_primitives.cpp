@@ -18,7 +18,9 @@ namespace burstar
         constexpr double kPi = boost::math::constants::pi<double>();
         constexpr double kInf = std::numeric_limits<double>::infinity();
         // Taken off every half-space bound: far more than its rounding error, far less than any d_crit.
-        constexpr double kHalfSpaceSlack = 1e-9;
+        constexpr double kHalfSpaceSlack = 1e-8;
+        // Links within this many root clearances of an obstacle get one half-space per sphere, others one.
+        constexpr double kTightFactor = 2.0;
     }  // namespace
 
     struct BurPrimitives::Layers
@@ -169,8 +171,11 @@ namespace burstar
         const bool layered = useBurs && layers_;
         if (layered)
         {
+            // Tangent planes per sphere where a link comes within twice the clearance of an obstacle; farther
+            // pairs share one plane per link, which cannot limit a layer before the arm has moved by d_c.
             layers_->world.separatingHalfSpaces(q, layers_->geometry, layers_->planes.data(),
-                                                layers_->linkBound.data());
+                                                layers_->linkBound.data(),
+                                                kTightFactor * std::max(report_.clearance, 0.0));
             std::copy(q, q + n, layers_->q.begin());
         }
         const auto &joints = lattice.joints();

@@ -146,10 +146,14 @@ namespace burstar
         /// centre of the robot sphere (of a box's or cylinder's bounding sphere) and O the point of the obstacle
         /// nearest to c, the plane through O with normal n = (c - O) / |c - O|. The obstacle is convex (a box,
         /// sphere or cylinder), so it lies in {x : n.x <= n.O}. Stored as (n, n.O); a centre on or inside the
-        /// obstacle gives no plane, (0, +inf). linkBound (robot link count entries) receives each link's
-        /// halfSpaceDistance at q; pass the same geometry and linkBound to halfSpaceDistance afterwards.
+        /// obstacle gives no plane, (0, +inf). Where a link's bounding sphere is farther than tightWithin from
+        /// an obstacle, all of the link's slots for it share the plane taken at the bounding sphere's centre
+        /// (valid for every part, looser, one closest point instead of one per part). linkBound (robot link
+        /// count entries) receives each link's halfSpaceDistance at q; pass the same geometry and linkBound to
+        /// halfSpaceDistance afterwards.
         void separatingHalfSpaces(const double *q, RobotGeometry &geometry, Eigen::Vector4d *planes,
-                                  double *linkBound) const;
+                                  double *linkBound,
+                                  double tightWithin = std::numeric_limits<double>::infinity()) const;
 
         /// A lower bound on the robot's distance to the world at q from half-spaces recorded at another
         /// configuration: per link, the minimum over its spheres s and the obstacles o it is checked against of
