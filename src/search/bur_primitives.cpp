@@ -138,10 +138,10 @@ namespace burstar
         for (int layer = 1; layer < options_.layers && t < limit; ++layer)
         {
             l.q[joint] = q[joint] + sign * t;
-            const double bound = l.world.halfSpaceDistance(l.q.data(), l.planes.data(), l.geometry,
-                                                           l.linkBound.data()) - kHalfSpaceSlack;
+            const double bound =
+                l.world.halfSpaceDistance(l.q.data(), l.planes.data(), l.geometry, l.linkBound.data());
             ++layerEvaluations_;
-            if (!(bound >= stopBelow))
+            if (!(bound - kHalfSpaceSlack >= stopBelow))
                 break;
             const double step = worldSpine(joint, bound, l.linkBound.data(), kHalfSpaceSlack);
             if (!(step > 0.0))
@@ -172,7 +172,7 @@ namespace burstar
         if (layered)
         {
             // Tangent planes per sphere where a link comes within twice the clearance of an obstacle; farther
-            // pairs share one plane per link, which cannot limit a layer before the arm has moved by d_c.
+            // pairs share one plane per link, which cannot limit a layer before that link has moved by d_c.
             layers_->world.separatingHalfSpaces(q, layers_->geometry, layers_->planes.data(),
                                                 layers_->linkBound.data(),
                                                 kTightFactor * std::max(report_.clearance, 0.0));
