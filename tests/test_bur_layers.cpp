@@ -251,15 +251,16 @@ TEST_F(BurLayers, LayeredSpinesAreNeverShorterAndSometimesLonger)
         EXPECT_GT(layered.layerEvaluations(), 0u);
         EXPECT_EQ(paper.layerEvaluations(), 0u);
         EXPECT_EQ(layered.distanceQueries(), paper.distanceQueries());
-        // And the longer spines are free when checked densely (on a tenth of the states: open-space spines are
-        // long), also with the link profile and the closed-form iterated spine in every layer.
+        // And the longer spines are free when checked densely (on a few of the states: open-space spines are
+        // long, and the suite also runs under ASan), also with the link profile and the closed-form iterated
+        // spine in every layer.
         for (const bool profile : {false, true})
         {
             BurPrimitives::Options options = five;
             options.linkProfile = profile;
             options.spineIterations = profile ? 0 : 1;
             const auto checked = test::checkSpinesDensely(si, *problem.checker, states, 5.0 * kPi / 180.0, options,
-                                                          30, profile ? "random, link profile" : "random");
+                                                          12, profile ? "random, link profile" : "random");
             EXPECT_TRUE(checked.passed);
             EXPECT_GT(checked.layeredSpines, 0u);
         }

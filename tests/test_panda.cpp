@@ -117,21 +117,32 @@ TEST_F(PandaPlanning, InAnEmptySceneSpinesAreBoundedBySelfCollision)
         while (!si->isValid(state.get()));
         samples.push_back(map.toVector(state.get()));
     }
-    std::size_t spines = 0;
-    for (const int layers : {1, 5})
+    const auto checked = burstar::test::checkSpinesDensely(si, *problem.checker, samples, 4.0 * M_PI / 180.0, {},
+                                                           samples.size(), "empty scene");
+    ASSERT_TRUE(checked.passed);
+    const std::size_t spines = checked.certified;
+    // With no obstacles there is nothing to layer against (the clearance is +inf and only the self-distance bound
+    // limits a spine): generalized burs make exactly the same moves.
+    burstar::BurPrimitives::Options fiveLayers;
+    fiveLayers.layers = 5;
+    burstar::BurPrimitives one(si, *problem.checker, map, {}), five(si, *problem.checker, map, fiveLayers);
+    burstar::JointLattice lattice;
+    burstar::JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0)};
+    std::vector<burstar::Move> a, b;
+    for (const auto &q : samples)
     {
-        // With no obstacles there is nothing to layer against: the half-space bound is +inf and only the
-        // self-distance bound limits the spine, layers or not.
-        burstar::BurPrimitives::Options options;
-        options.layers = layers;
-        const auto checked = burstar::test::checkSpinesDensely(si, *problem.checker, samples, 4.0 * M_PI / 180.0,
-                                                               options, samples.size(),
-                                                               "empty scene, layers " + std::to_string(layers));
-        ASSERT_TRUE(checked.passed);
-        if (layers == 1)
-            spines = checked.certified;
-        else
-            EXPECT_EQ(checked.certified, spines);
+        lattice.reset(joints, q.data(), 4.0 * M_PI / 180.0);
+        a.clear();
+        b.clear();
+        one.moves(q.data(), lattice, a);
+        five.moves(q.data(), lattice, b);
+        ASSERT_EQ(a.size(), b.size());
+        for (std::size_t m = 0; m < a.size(); ++m)
+        {
+            ASSERT_EQ(a[m].joint, b[m].joint);
+            ASSERT_EQ(a[m].steps, b[m].steps);
+            ASSERT_EQ(a[m].certified, b[m].certified);
+        }
     }
     EXPECT_GT(spines, 1000u);
 }
