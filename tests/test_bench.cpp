@@ -260,8 +260,8 @@ namespace
 
     TEST_F(BenchCliTest, CommittedStudiesLoad)
     {
-        // Every generated config of the paper's study and of the quick subset loads, and its planners accept
-        // their parameters; --dry-run stops before the first run.
+        // Every generated config of the paper's study, of the quick subset and of the beyond-the-paper study
+        // loads, and its planners accept their parameters; --dry-run stops before the first run.
         const std::string benchmarks = quoted(std::string(BURSTAR_SOURCE_DIR) + "/configs/benchmarks");
         const Result paper = cli("bench " + benchmarks + "/paper/*.cfg --dry-run");
         ASSERT_EQ(paper.exitCode, 0) << paper.output;
@@ -269,6 +269,11 @@ namespace
         const Result quick = cli("bench " + benchmarks + "/quick/*.cfg --dry-run");
         ASSERT_EQ(quick.exitCode, 0) << quick.output;
         EXPECT_NE(quick.output.find("14 experiments"), std::string::npos) << quick.output;
+        // The beyond-the-paper variants, generalized burs (bur_layers) among them.
+        const Result beyond = cli("bench " + benchmarks + "/beyond/*.cfg --dry-run");
+        ASSERT_EQ(beyond.exitCode, 0) << beyond.output;
+        EXPECT_NE(beyond.output.find("8 experiments, 72 runs"), std::string::npos) << beyond.output;
+        EXPECT_NE(beyond.output.find("Bur_joint_layers5"), std::string::npos) << beyond.output;
     }
 
     TEST_F(BenchCliTest, UsageErrors)
