@@ -23,6 +23,10 @@ namespace burstar
 
         std::atomic<std::uint64_t> nextWorldId{0};
 
+        // A separating plane is recorded only for a point at least this far outside the obstacle, so that
+        // rounding cannot tilt its normal (BurPrimitives takes 1e-8 m off every half-space bound).
+        constexpr double kPlaneMinimumDistance = 1e-5;
+
         // Links with more spheres than this are split into clusters of kClusterSize.
         constexpr std::size_t kSingleClusterLimit = 6;
         constexpr std::size_t kClusterSize = 4;
@@ -311,6 +315,16 @@ namespace burstar
             }
         }
         partnerFirst_.push_back(static_cast<std::uint32_t>(partners_.size()));
+
+        // Half-space slots of generalized burs: per link, every sphere and solid against every obstacle it is
+        // checked against.
+        firstHalfSpace_.resize(links_.size() + 1);
+        for (std::size_t e = 0; e < links_.size(); ++e)
+        {
+            firstHalfSpace_[e] = static_cast<std::uint32_t>(halfSpaceCount_);
+            halfSpaceCount_ += std::size_t(links_[e].sphereCount + links_[e].solidCount) * links_[e].obstacles.size();
+        }
+        firstHalfSpace_[links_.size()] = static_cast<std::uint32_t>(halfSpaceCount_);
 
         spheresOnly_ = solids_.empty();
         // Sweeps place spheres only; a robot with boxes or cylinders is checked state by state.
@@ -1117,6 +1131,107 @@ namespace burstar
                 return true;
         }
         return false;
+    }
+
+    double CollisionWorld::linkHalfSpaceDistance(RobotGeometry &geometry, std::size_t index,
+                                                 const Eigen::Vector4d *planes) const
+    {
+        placeCentres(geometry, index);
+        const LinkEntry &entry = links_[index];
+        const std::size_t obstacles = entry.obstacles.size();
+        const Eigen::Vector4d *plane = planes + firstHalfSpace_[index];
+        double best = kInfinity;
+        const auto bound = [&](const Eigen::Vector3d &c, double radius)
+        {
+            for (std::size_t o = 0; o < obstacles; ++o, ++plane)
+            {
+                const Eigen::Vector4d &h = *plane;
+                best = std::min(best, h[0] * c.x() + h[1] * c.y() + h[2] * c.z() - h[3] - radius);
+            }
+        };
+        for (std::uint32_t i = entry.firstSphere; i < entry.firstSphere + entry.sphereCount; ++i)
+            bound(geometry.sphereCentres[i], spheres_[i].radius);
+        const Eigen::Isometry3d &pose = geometry.poses[static_cast<std::size_t>(entry.link)];
+        for (std::uint32_t i = entry.firstSolid; i < entry.firstSolid + entry.solidCount; ++i)
+            bound(transformPoint(pose, solids_[i].pose.translation()), solids_[i].boundRadius);
+        return best;
+    }
+
+    void CollisionWorld::separatingHalfSpaces(const double *q, RobotGeometry &geometry, Eigen::Vector4d *planes,
+                                              double *linkBound, double tightWithin) const
+    {
+        resizeGeometry(geometry);
+        updateKinematics(q, geometry);
+        std::fill(linkBound, linkBound + robot_->linkCount(), kInfinity);
+        for (std::size_t e = 0; e < links_.size(); ++e)
+        {
+            placeCentres(geometry, e);
+            const LinkEntry &entry = links_[e];
+            const std::size_t obstacles = entry.obstacles.size();
+            Eigen::Vector4d *first = planes + firstHalfSpace_[e];
+            // The obstacle's point O nearest to c; the obstacle, convex, lies behind the plane through O normal
+            // to c - O (the projection property of convex sets). A centre on or inside the obstacle (a solid's
+            // bounding sphere may reach in) has no such plane. Inside, c - O is 0 or rounding noise (~1e-16 m);
+            // beyond kPlaneMinimumDistance that noise tilts the normal by < 1e-10 rad, which moves the plane by
+            // < 1e-9 m across an obstacle of 10 m, below the 1e-8 m that BurPrimitives takes off every bound.
+            const auto plane = [&](const Eigen::Vector3d &c, std::int32_t o, double &distance) -> Eigen::Vector4d
+            {
+                const Eigen::Vector3d onObstacle = closestObstaclePoint(c, o);
+                const Eigen::Vector3d away = c - onObstacle;
+                distance = away.norm();
+                if (!(distance > kPlaneMinimumDistance) || !std::isfinite(distance))
+                    return Eigen::Vector4d(0.0, 0.0, 0.0, kInfinity);
+                const Eigen::Vector3d n = away / distance;
+                return Eigen::Vector4d(n.x(), n.y(), n.z(), n.dot(onObstacle));
+            };
+            const Eigen::Isometry3d &pose = geometry.poses[static_cast<std::size_t>(entry.link)];
+            const std::uint32_t parts = entry.sphereCount + entry.solidCount;
+            const auto centre = [&](std::uint32_t k) -> Eigen::Vector3d
+            {
+                if (k < entry.sphereCount)
+                    return geometry.sphereCentres[entry.firstSphere + k];
+                return transformPoint(pose, solids_[entry.firstSolid + (k - entry.sphereCount)].pose.translation());
+            };
+            geometry.boundCentres[e] = transformPoint(pose, entry.boundCentre);
+            for (std::size_t slot = 0; slot < obstacles; ++slot)
+            {
+                const std::int32_t o = entry.obstacles[slot];
+                // Far from the link's bounding sphere, one plane for the whole link: any plane with the obstacle
+                // behind it bounds every part, and this one keeps every part at least the bounding sphere's
+                // distance away at q.
+                if (tightWithin < kInfinity && parts > 1)
+                {
+                    double distance = 0.0;
+                    const Eigen::Vector4d shared = plane(geometry.boundCentres[e], o, distance);
+                    if (distance - entry.boundRadius > tightWithin && shared[3] < kInfinity)
+                    {
+                        for (std::uint32_t k = 0; k < parts; ++k)
+                            first[std::size_t(k) * obstacles + slot] = shared;
+                        continue;
+                    }
+                }
+                double distance = 0.0;
+                for (std::uint32_t k = 0; k < parts; ++k)
+                    first[std::size_t(k) * obstacles + slot] = plane(centre(k), o, distance);
+            }
+            linkBound[static_cast<std::size_t>(entry.link)] = linkHalfSpaceDistance(geometry, e, planes);
+        }
+    }
+
+    double CollisionWorld::halfSpaceDistance(const double *q, const Eigen::Vector4d *planes, RobotGeometry &geometry,
+                                             double *linkBound) const
+    {
+        resizeGeometry(geometry);
+        const std::size_t changed = updateKinematics(q, geometry);
+        double best = kInfinity;
+        for (std::size_t e = 0; e < links_.size(); ++e)
+        {
+            double &bound = linkBound[static_cast<std::size_t>(links_[e].link)];
+            if (e >= changed)
+                bound = linkHalfSpaceDistance(geometry, e, planes);
+            best = std::min(best, bound);
+        }
+        return best;
     }
 
     void CollisionWorld::enclosingRadii(const CollisionScratch &scratch, double *jointRadii, double *linkRadii) const
