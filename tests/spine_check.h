@@ -16,7 +16,7 @@
 #include "burstar/search/bur_primitives.h"
 #include "burstar/search/lattice.h"
 
-namespace burstar::test
+namespace burstar_test
 {
     struct SpineCheck
     {
@@ -32,19 +32,19 @@ namespace burstar::test
     /// spacing `primitiveLength` anchored at each state, and re-checks every certified spine densely. Records a
     /// test failure and stops at the first colliding sample.
     inline SpineCheck checkSpinesDensely(const ompl::base::SpaceInformationPtr &si,
-                                         const ClearanceValidityChecker &checker,
+                                         const burstar::ClearanceValidityChecker &checker,
                                          const std::vector<std::vector<double>> &states, double primitiveLength,
-                                         const BurPrimitives::Options &options, std::size_t maxStates,
+                                         const burstar::BurPrimitives::Options &options, std::size_t maxStates,
                                          const std::string &what = "")
     {
         SpineCheck result;
-        const JointVectorMap &map = checker.jointMap();
-        BurPrimitives burs(si, checker, map, options);
-        JointLattice lattice;
-        JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0)};
+        const burstar::JointVectorMap &map = checker.jointMap();
+        burstar::BurPrimitives burs(si, checker, map, options);
+        burstar::JointLattice lattice;
+        burstar::JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0)};
         for (std::size_t j = 0; j < map.size(); ++j)
             joints.wraps[j] = map.wraps(j) ? 1 : 0;
-        std::vector<Move> moves;
+        std::vector<burstar::Move> moves;
         const std::size_t stride = std::max<std::size_t>(1, states.size() / std::max<std::size_t>(maxStates, 1));
         for (std::size_t e = 0; e < states.size(); e += stride)
         {
@@ -53,8 +53,8 @@ namespace burstar::test
             lattice.reset(joints, q.data(), primitiveLength);
             moves.clear();
             burs.moves(q.data(), lattice, moves);
-            const ClearanceReport &report = burs.lastReport();
-            for (const Move &move : moves)
+            const burstar::ClearanceReport &report = burs.lastReport();
+            for (const burstar::Move &move : moves)
             {
                 if (!move.certified)
                     continue;
@@ -82,4 +82,4 @@ namespace burstar::test
         result.layeredSpines = burs.layeredSpines();
         return result;
     }
-}  // namespace burstar::test
+}  // namespace burstar_test

@@ -259,8 +259,9 @@ TEST_F(BurLayers, LayeredSpinesAreNeverShorterAndSometimesLonger)
             BurPrimitives::Options options = five;
             options.linkProfile = profile;
             options.spineIterations = profile ? 0 : 1;
-            const auto checked = test::checkSpinesDensely(si, *problem.checker, states, 5.0 * kPi / 180.0, options,
-                                                          12, profile ? "random, link profile" : "random");
+            const auto checked =
+                burstar_test::checkSpinesDensely(si, *problem.checker, states, 5.0 * kPi / 180.0, options, 12,
+                                                 profile ? "random, link profile" : "random");
             EXPECT_TRUE(checked.passed);
             EXPECT_GT(checked.layeredSpines, 0u);
         }

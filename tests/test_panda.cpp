@@ -62,8 +62,8 @@ TEST_F(PandaPlanning, NoBurSuccessorIsInSelfOrWorldCollision)
 
         burstar::BurPrimitives::Options options;
         options.layers = layers;
-        const auto checked = burstar::test::checkSpinesDensely(si, *problem.checker, expanded,
-                                                               planner->getPrimitiveLength(), options, 400, what);
+        const auto checked = burstar_test::checkSpinesDensely(si, *problem.checker, expanded,
+                                                              planner->getPrimitiveLength(), options, 400, what);
         ASSERT_TRUE(checked.passed);
         EXPECT_GT(checked.certified, 100u);
         // The self-distance bound must actually have been in force somewhere, or this test proves little.
@@ -117,8 +117,8 @@ TEST_F(PandaPlanning, InAnEmptySceneSpinesAreBoundedBySelfCollision)
         while (!si->isValid(state.get()));
         samples.push_back(map.toVector(state.get()));
     }
-    const auto checked = burstar::test::checkSpinesDensely(si, *problem.checker, samples, 4.0 * M_PI / 180.0, {},
-                                                           samples.size(), "empty scene");
+    const auto checked = burstar_test::checkSpinesDensely(si, *problem.checker, samples, 4.0 * M_PI / 180.0, {},
+                                                          samples.size(), "empty scene");
     ASSERT_TRUE(checked.passed);
     const std::size_t spines = checked.certified;
     // With no obstacles there is nothing to layer against (the clearance is +inf and only the self-distance bound

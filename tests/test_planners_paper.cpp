@@ -174,8 +174,8 @@ TEST_F(PaperScenarios, EveryBurSuccessorIsCollisionFreeAlongItsWholeEdge)
                 burstar::BurPrimitives::Options options;
                 options.layers = layers;
                 const auto checked =
-                    burstar::test::checkSpinesDensely(problem.setup->getSpaceInformation(), *problem.checker,
-                                                      expanded, planner->getPrimitiveLength(), options, 300, what);
+                    burstar_test::checkSpinesDensely(problem.setup->getSpaceInformation(), *problem.checker,
+                                                     expanded, planner->getPrimitiveLength(), options, 300, what);
                 ASSERT_TRUE(checked.passed);
                 EXPECT_GT(checked.certified, 0u);
                 if (layers > 1 && dof == 7)
