@@ -16,6 +16,8 @@
 
 #include "burstar/planners/bur_arastar.h"
 #include "burstar/planners/lattice_arastar.h"
+#include "burstar/search/experience.h"
+#include "burstar/search/successor_generator.h"
 #include "planar_point_world.h"
 
 namespace ob = ompl::base;
@@ -154,6 +156,44 @@ TEST_F(GenericPlanners, ExperienceHeuristicEndsNoWorseThanTheLatticeOptimum)
         EXPECT_LE(solutionLength(p), dijkstraCost(p, start, goal, 0.1) + 1e-9) << name;
         EXPECT_TRUE(p.pdef->getSolutionPath()->as<og::PathGeometric>()->check());
     }
+}
+
+TEST_F(GenericPlanners, ExperienceWeightIsRaisedUntilTheGuideIsPreferredFromEveryWaypoint)
+{
+    // With a guide much longer than the straight way, weight * joint distance would undercut the guide's own
+    // cost-to-go and the search would ignore it; the weight is raised to 1.25 x the largest ratio.
+    const std::vector<double> start{-0.1, -0.8}, goal{0.1, -0.8};
+    auto p = makeProblem<DiscChecker>(start, goal, {});
+    burstar::JointVectorMap map(p.si->getStateSpace());
+    burstar::FixedPrimitives fixed;
+    burstar::JointLatticeGraph graph(p.si, map, fixed);
+    burstar::JointLatticeGraph::Options options;
+    options.resolution = 0.1;
+    graph.reset(start.data(), {goal}, options);
+
+    const burstar::ExperienceHeuristic straight(graph, burstar::densifyPath(graph, {start, goal}, 0.1), 5.0, 0.1);
+    EXPECT_DOUBLE_EQ(straight.weight(), 5.0);
+
+    // Up 1.6, across 0.2, down 1.6: 3.4 long where the straight way is 0.2.
+    const auto detour = burstar::densifyPath(graph, {start, {-0.1, 0.8}, {0.1, 0.8}, goal}, 0.1);
+    burstar::ExperienceHeuristic guided(graph, detour, 5.0, 0.1);
+    double largest = 0.0, length = 0.0;
+    for (std::size_t i = detour.size() - 1; i-- > 0;)
+    {
+        length += std::hypot(detour[i + 1][0] - detour[i][0], detour[i + 1][1] - detour[i][1]);
+        const double toGoal = std::hypot(goal[0] - detour[i][0], goal[1] - detour[i][1]);
+        if (toGoal > 0.1)
+            largest = std::max(largest, length / toGoal);
+    }
+    EXPECT_NEAR(length, 3.4, 1e-9);
+    EXPECT_GT(largest, 5.0);
+    EXPECT_NEAR(guided.weight(), 1.25 * largest, 1e-9);
+    // From the start the guide is now the cheaper estimate: h = its length, below weight * straight distance.
+    EXPECT_NEAR(guided.costToGo(graph.startState()), 3.4, 1e-9);
+    EXPECT_GT(guided.weight() * 0.2, 3.4);
+
+    // An explicit weight above what the guide needs is kept.
+    EXPECT_DOUBLE_EQ(burstar::ExperienceHeuristic(graph, detour, 100.0, 0.1).weight(), 100.0);
 }
 
 TEST_F(GenericPlanners, AnytimeSearchEndsAtTheLatticeOptimum)

@@ -284,6 +284,7 @@ namespace burstar
         heuristic_.reset();
         guideTime_ = 0.0;
         guideWaypoints_ = 0;
+        experienceWeightUsed_ = 0.0;
         experienceActive_ = false;
         if (useExperience_)
         {
@@ -299,8 +300,10 @@ namespace burstar
             {
                 const auto dense = densifyPath(*graph_, guide, graphOptions_.resolution);
                 graph_->setGuide(dense, 2.0 * graphOptions_.resolution);
-                auto experience = std::make_unique<ExperienceHeuristic>(*graph_, dense, experienceWeight_);
+                auto experience = std::make_unique<ExperienceHeuristic>(*graph_, dense, experienceWeight_,
+                                                                        graphOptions_.resolution);
                 guideWaypoints_ = experience->waypoints();
+                experienceWeightUsed_ = experience->weight();
                 experienceActive_ = true;
                 heuristic_ = std::move(experience);
             }
@@ -449,6 +452,8 @@ namespace burstar
         data.properties["final epsilon REAL"] = toString(epsilon_.load());
         data.properties["lattice states INTEGER"] = std::to_string(latticeStates_);
         data.properties["guide path time REAL"] = toString(guideTime_);
+        data.properties["guide waypoints INTEGER"] = std::to_string(guideWaypoints_);
+        data.properties["experience weight REAL"] = toString(experienceWeightUsed_);
         data.properties["search exhausted BOOLEAN"] = exhausted_ ? "1" : "0";
         data.properties["memory limit reached BOOLEAN"] = memoryLimitHit_ ? "1" : "0";
     }

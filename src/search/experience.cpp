@@ -233,7 +233,8 @@ namespace burstar
     }
 
     ExperienceHeuristic::ExperienceHeuristic(const JointLatticeGraph &graph,
-                                             const std::vector<std::vector<double>> &path, double weight)
+                                             const std::vector<std::vector<double>> &path, double weight,
+                                             double spacing)
       : graph_(graph), weight_(weight), dimension_(graph.lattice().dimension())
     {
         for (const auto &point : path)
@@ -243,6 +244,21 @@ namespace burstar
         for (std::size_t i = count; i-- > 1;)
             remaining_[i - 1] =
                 remaining_[i] + graph.distance(&waypoints_[(i - 1) * dimension_], &waypoints_[i * dimension_]);
+        // The guide is the preferred route from a waypoint only while weight * (its straight distance to the
+        // goal) exceeds its length along the guide; otherwise h there is weight * joint distance, and the search
+        // heads straight for the goal into whatever blocks it, as without a guide. So the weight is raised until
+        // the guide is preferred from every waypoint farther from the goal than the waypoints' spacing (the last
+        // ones connect to the goal directly).
+        if (count > 0)
+        {
+            const double *goal = &waypoints_[(count - 1) * dimension_];
+            for (std::size_t i = 0; i + 1 < count; ++i)
+            {
+                const double straight = graph.distance(&waypoints_[i * dimension_], goal);
+                if (straight > spacing)
+                    weight_ = std::max(weight_, kGuideMargin * remaining_[i] / straight);
+            }
+        }
     }
 
     double ExperienceHeuristic::costToGo(StateId state)

@@ -117,6 +117,7 @@ namespace burstar
         double guideTimeLimit_{5.0};
         double guideTime_{0.0};
         std::size_t guideWaypoints_{0};
+        double experienceWeightUsed_{0.0};  ///< ε_E of the last guide, raised from experienceWeight_ if needed
         bool experienceActive_{false};  ///< the current iteration runs on the experience heuristic
 
         std::unique_ptr<JointVectorMap> map_;

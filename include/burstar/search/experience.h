@@ -33,12 +33,18 @@ namespace burstar
     class ExperienceHeuristic : public Heuristic
     {
     public:
-        /// path runs from start to goal (see densifyPath).
+        /// path runs from start to goal with waypoints about spacing apart (see densifyPath). weight is the
+        /// least ε_E: it is raised where the guide would otherwise not be the preferred route (weight()).
         ExperienceHeuristic(const JointLatticeGraph &graph, const std::vector<std::vector<double>> &path,
-                            double weight);
+                            double weight, double spacing);
         double costToGo(StateId state) override;
 
         std::size_t waypoints() const { return remaining_.size(); }
+        /// The ε_E in use.
+        double weight() const { return weight_; }
+
+        /// How far above the least weight that prefers the guide from every waypoint the weight is raised.
+        static constexpr double kGuideMargin = 1.25;
 
     private:
         const JointLatticeGraph &graph_;
