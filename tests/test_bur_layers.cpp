@@ -21,6 +21,7 @@
 #include "burstar/search/bur_primitives.h"
 #include "burstar/search/lattice.h"
 #include "spine_check.h"
+#include "config_problems.h"
 
 namespace ob = ompl::base;
 using namespace burstar;
@@ -28,23 +29,6 @@ using namespace burstar;
 namespace
 {
     constexpr double kPi = 3.14159265358979323846;
-    const std::string kConfigs = std::string(BURSTAR_SOURCE_DIR) + "/configs/";
-
-    PlanningProblem loadPlanar(int dof, int scene)
-    {
-        const std::string arm = "planar_" + std::to_string(dof) + "dof";
-        const std::string id = "000" + std::to_string(scene);
-        return loadPlanningProblem(kConfigs + "robots/" + arm + "/" + arm + ".urdf", "",
-                                   kConfigs + "scenarios/" + arm + "/scene" + id + ".yaml",
-                                   kConfigs + "scenarios/" + arm + "/request" + id + ".yaml");
-    }
-
-    PlanningProblem loadPanda(const std::string &scene, const std::string &number)
-    {
-        const std::string dir = kConfigs + "scenarios/mbm_panda/" + scene + "/";
-        return loadPlanningProblem(kConfigs + "robots/panda/panda_spherized.urdf", kConfigs + "robots/panda/panda.srdf",
-                                   dir + "scene" + number + ".yaml", dir + "request" + number + ".yaml");
-    }
 
     Eigen::Isometry3d translation(double x, double y, double z)
     {
@@ -177,7 +161,7 @@ TEST_F(BurLayers, HalfSpaceBoundNeverExceedsTheClearanceOnThePlanarArm)
     for (int scene = 1; scene <= 3; ++scene)
     {
         SCOPED_TRACE("7-DoF scene " + std::to_string(scene));
-        expectBoundBelowClearance(loadPlanar(7, scene), 40, 40, 11u + unsigned(scene), true);
+        expectBoundBelowClearance(burstar_test::loadPlanar(7, scene), 40, 40, 11u + unsigned(scene), true);
     }
 }
 
@@ -188,7 +172,7 @@ TEST_F(BurLayers, HalfSpaceBoundNeverExceedsTheClearanceOnThePanda)
          std::vector<std::pair<std::string, std::string>>{{"box_panda", "0001"}, {"bookshelf_tall_panda", "0001"}})
     {
         SCOPED_TRACE(scene);
-        expectBoundBelowClearance(loadPanda(scene, number), 25, 30, 5u, true);
+        expectBoundBelowClearance(burstar_test::loadPanda(scene, number), 25, 30, 5u, true);
     }
 }
 
@@ -208,7 +192,7 @@ TEST_F(BurLayers, LayeredSpinesAreNeverShorterAndSometimesLonger)
     for (int scene = 1; scene <= 3; ++scene)
     {
         SCOPED_TRACE("7-DoF scene " + std::to_string(scene));
-        PlanningProblem problem = loadPlanar(7, scene);
+        PlanningProblem problem = burstar_test::loadPlanar(7, scene);
         const auto si = problem.setup->getSpaceInformation();
         si->setup();
         const JointVectorMap &map = problem.checker->jointMap();
@@ -285,7 +269,7 @@ TEST_F(BurLayers, OneLayerExpandsExactlyAsBefore)
         {
             SCOPED_TRACE(std::to_string(c.dof) + "-DoF scene " + std::to_string(c.scene) + " at " +
                          std::to_string(c.degrees) + " deg" + (explicitOne ? ", bur_layers = 1" : ""));
-            PlanningProblem problem = loadPlanar(c.dof, c.scene);
+            PlanningProblem problem = burstar_test::loadPlanar(c.dof, c.scene);
             auto planner = std::make_shared<BurARAstar>(problem.setup->getSpaceInformation());
             if (c.paper)
                 planner->params().setParam("preset", "paper");
@@ -308,7 +292,7 @@ TEST_F(BurLayers, OneLayerExpandsExactlyAsBefore)
 
 TEST_F(BurLayers, TheParameterIsValidated)
 {
-    PlanningProblem problem = loadPlanar(7, 1);
+    PlanningProblem problem = burstar_test::loadPlanar(7, 1);
     auto planner = std::make_shared<BurARAstar>(problem.setup->getSpaceInformation());
     EXPECT_EQ(planner->getBurLayers(), 1) << "off by default";
     EXPECT_EQ(planner->params().getParams().at("bur_layers")->getValue(), "1");

@@ -13,6 +13,7 @@
 #include "burstar/search/bur_primitives.h"
 #include "burstar/search/lattice.h"
 #include "spine_check.h"
+#include "config_problems.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -21,13 +22,6 @@ namespace
 {
     const std::string kConfigs = std::string(BURSTAR_SOURCE_DIR) + "/configs/";
 
-    burstar::PlanningProblem loadPanda(const std::string &scene, const std::string &number)
-    {
-        const std::string dir = kConfigs + "scenarios/mbm_panda/" + scene + "/";
-        return burstar::loadPlanningProblem(kConfigs + "robots/panda/panda_spherized.urdf",
-                                            kConfigs + "robots/panda/panda.srdf", dir + "scene" + number + ".yaml",
-                                            dir + "request" + number + ".yaml");
-    }
 }  // namespace
 
 class PandaPlanning : public ::testing::Test
@@ -45,7 +39,7 @@ TEST_F(PandaPlanning, NoBurSuccessorIsInSelfOrWorldCollision)
     {
         const std::string what = "box_panda 0001, layers " + std::to_string(layers);
         SCOPED_TRACE(what);
-        auto problem = loadPanda("box_panda", "0001");
+        auto problem = burstar_test::loadPanda("box_panda", "0001");
         const auto si = problem.setup->getSpaceInformation();
         auto planner = std::make_shared<burstar::BurARAstar>(si);
         planner->setHeuristic("joint");
@@ -78,7 +72,7 @@ TEST_F(PandaPlanning, DefaultBurARAstarSolvesDevelopmentProblems)
     for (const auto &[scene, number] : std::vector<std::pair<std::string, std::string>>{
              {"box_panda", "0001"}, {"cage_panda", "0002"}, {"table_pick_panda", "0003"}})
     {
-        auto problem = loadPanda(scene, number);
+        auto problem = burstar_test::loadPanda(scene, number);
         auto planner = std::make_shared<burstar::BurARAstar>(problem.setup->getSpaceInformation());
         planner->setRepairTime(0.0);
         problem.setup->setPlanner(planner);

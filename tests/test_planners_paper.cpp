@@ -17,6 +17,7 @@
 #include "burstar/search/bur_primitives.h"
 #include "burstar/search/lattice.h"
 #include "spine_check.h"
+#include "config_problems.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -24,15 +25,6 @@ namespace og = ompl::geometric;
 namespace
 {
     const std::string kConfigs = std::string(BURSTAR_SOURCE_DIR) + "/configs/";
-
-    burstar::PlanningProblem loadScenario(int dof, int scene)
-    {
-        const std::string arm = "planar_" + std::to_string(dof) + "dof";
-        const std::string id = "000" + std::to_string(scene);
-        return burstar::loadPlanningProblem(kConfigs + "robots/" + arm + "/" + arm + ".urdf", "",
-                                            kConfigs + "scenarios/" + arm + "/scene" + id + ".yaml",
-                                            kConfigs + "scenarios/" + arm + "/request" + id + ".yaml");
-    }
 
     struct PaperRow
     {
@@ -96,10 +88,10 @@ TEST_F(PaperScenarios, TwoDofBothPlannersReachEpsilonOneWithPathsNoLongerThanThe
         {
             SCOPED_TRACE(std::string(names[scene - 1]) + " at " + std::to_string(degrees) + " deg, heuristic " +
                          heuristic);
-            auto fixedProblem = loadScenario(2, scene);
+            auto fixedProblem = burstar_test::loadPlanar(2, scene);
             auto fixed =
                 solvePaperSettings<burstar::LatticeARAstar>(fixedProblem, degrees, 10.0, 5.0, 1.0, heuristic);
-            auto bursProblem = loadScenario(2, scene);
+            auto bursProblem = burstar_test::loadPlanar(2, scene);
             auto burs = solvePaperSettings<burstar::BurARAstar>(bursProblem, degrees, 10.0, 5.0, 1.0, heuristic);
             ASSERT_TRUE(fixedProblem.setup->haveExactSolutionPath());
             ASSERT_TRUE(bursProblem.setup->haveExactSolutionPath());
@@ -118,7 +110,7 @@ TEST_F(PaperScenarios, TwoDofBothPlannersReachEpsilonOneWithPathsNoLongerThanThe
 
 TEST_F(PaperScenarios, SevenDofEasyFirstSolutionWithBursUnderThePapersHeuristic)
 {
-    auto problem = loadScenario(7, 1);
+    auto problem = burstar_test::loadPlanar(7, 1);
     auto burs = solvePaperSettings<burstar::BurARAstar>(problem, 9, 50.0, 60.0, 0.0, "joint");
     ASSERT_TRUE(problem.setup->haveExactSolutionPath());
     EXPECT_LT(burs->firstSolutionExpansions(), 1000u);
@@ -136,7 +128,7 @@ TEST_F(PaperScenarios, SevenDofFirstSolutionsAtEveryPrimitiveLengthWithTheDefaul
         for (int degrees = 5; degrees <= 12; ++degrees)
         {
             SCOPED_TRACE("scene " + std::to_string(scene) + " at " + std::to_string(degrees) + " deg");
-            auto problem = loadScenario(7, scene);
+            auto problem = burstar_test::loadPlanar(7, scene);
             auto burs = solvePaperSettings<burstar::BurARAstar>(problem, degrees, 50.0, 10.0, 0.0);
             ASSERT_TRUE(problem.setup->haveExactSolutionPath());
             const auto it = authors.find({scene, degrees});
@@ -157,7 +149,7 @@ TEST_F(PaperScenarios, EveryBurSuccessorIsCollisionFreeAlongItsWholeEdge)
                 const std::string what =
                     std::to_string(dof) + "-DoF scene " + std::to_string(scene) + ", layers " + std::to_string(layers);
                 SCOPED_TRACE(what);
-                auto problem = loadScenario(dof, scene);
+                auto problem = burstar_test::loadPlanar(dof, scene);
                 auto planner = std::make_shared<burstar::BurARAstar>(problem.setup->getSpaceInformation());
                 planner->setPrimitiveLength(8 * M_PI / 180.0);
                 planner->setEpsilon(dof == 2 ? 10.0 : 50.0);
@@ -191,7 +183,7 @@ TEST_F(PaperScenarios, ReturnedPathsPassAFineMotionCheckAndRepeat)
         std::uint64_t firstExpansions = 0;
         for (int run = 0; run < 2; ++run)
         {
-            auto problem = loadScenario(7, scene);
+            auto problem = burstar_test::loadPlanar(7, scene);
             auto planner = std::make_shared<burstar::BurARAstar>(problem.setup->getSpaceInformation());
             planner->setPrimitiveLength(12 * M_PI / 180.0);
             planner->setEpsilon(50.0);

@@ -24,6 +24,7 @@
 #include "burstar/planners/lattice_arastar.h"
 #include "burstar/problem/planning_problem.h"
 #include "cli_runner.h"
+#include "config_problems.h"
 
 namespace fs = boost::filesystem;
 namespace ob = ompl::base;
@@ -32,30 +33,12 @@ using namespace burstar_test;
 
 namespace
 {
-    const std::string kConfigs = std::string(BURSTAR_SOURCE_DIR) + "/configs/";
-
-    std::string robotFile(int dof)
-    {
-        const std::string arm = "planar_" + std::to_string(dof) + "dof";
-        return kConfigs + "robots/" + arm + "/" + arm + ".urdf";
-    }
-
-    std::string scenarioFile(int dof, const std::string &kind, int scene)
-    {
-        return kConfigs + "scenarios/planar_" + std::to_string(dof) + "dof/" + kind + "000" + std::to_string(scene) +
-               ".yaml";
-    }
-
-    burstar::PlanningProblem loadScenario(int dof, int scene)
-    {
-        return burstar::loadPlanningProblem(robotFile(dof), "", scenarioFile(dof, "scene", scene),
-                                            scenarioFile(dof, "request", scene));
-    }
 
     std::vector<std::string> planArguments(int dof, int scene)
     {
-        return {"plan", "--robot", robotFile(dof), "--scene", scenarioFile(dof, "scene", scene), "--request",
-                scenarioFile(dof, "request", scene)};
+        return {"plan",      "--robot",   planarRobotFile(dof),
+                "--scene",   planarScenarioFile(dof, "scene", scene),
+                "--request", planarScenarioFile(dof, "request", scene)};
     }
 
     class ScratchDirectory
@@ -109,7 +92,7 @@ namespace
     /// each time.
     Outcome solveScenario(int dof, int scene, double primitiveDegrees, double repairTime)
     {
-        burstar::PlanningProblem problem = loadScenario(dof, scene);
+        burstar::PlanningProblem problem = loadPlanar(dof, scene);
         auto planner = std::make_shared<burstar::BurARAstar>(problem.setup->getSpaceInformation());
         planner->setEpsilon(10.0);
         planner->setPrimitiveLength(primitiveDegrees * M_PI / 180.0);
@@ -221,7 +204,7 @@ TEST_F(Reliability, TimeLimitStopsTheSearchAtAnyEpsilon)
     // Generous bounds only: bench/overshoot.cpp measures the overshoot (docs/results.md).
     for (const double epsilon : {1.0, 10.0, 100.0})
     {
-        burstar::PlanningProblem problem = loadScenario(7, 3);
+        burstar::PlanningProblem problem = loadPlanar(7, 3);
         auto planner = std::make_shared<burstar::LatticeARAstar>(problem.setup->getSpaceInformation());
         // Steps of 0.2 deg, no straight connection to the goal and no guide path: far from done in 0.3 s.
         planner->setEpsilon(epsilon);
@@ -265,9 +248,9 @@ TEST_F(Reliability, InterruptedBenchKeepsEveryFinishedRun)
     ASSERT_FALSE(dir.path().empty());
     const std::string config = dir.path() + "/interrupted.cfg";
     std::ofstream(config) << "[problem]\n"
-                          << "robot = " << robotFile(7) << "\n"
-                          << "scene = " << scenarioFile(7, "scene", 3) << "\n"
-                          << "request = " << scenarioFile(7, "request", 3) << "\n"
+                          << "robot = " << planarRobotFile(7) << "\n"
+                          << "scene = " << planarScenarioFile(7, "scene", 3) << "\n"
+                          << "request = " << planarScenarioFile(7, "request", 3) << "\n"
                           << "[benchmark]\ntime_limit = 0.1\nrun_count = 200\nsimplify = false\n"
                           << "[planner]\nlatticearastar =\nlatticearastar.primitive_length = 0.002\n"
                           << "latticearastar.goal_connection = 0\nlatticearastar.heuristic = joint\n";
@@ -301,9 +284,9 @@ TEST_F(Reliability, BenchMemoryLimitStopsARun)
     ASSERT_FALSE(dir.path().empty());
     const std::string config = dir.path() + "/memory.cfg";
     std::ofstream(config) << "[problem]\n"
-                          << "robot = " << robotFile(7) << "\n"
-                          << "scene = " << scenarioFile(7, "scene", 3) << "\n"
-                          << "request = " << scenarioFile(7, "request", 3) << "\n"
+                          << "robot = " << planarRobotFile(7) << "\n"
+                          << "scene = " << planarScenarioFile(7, "scene", 3) << "\n"
+                          << "request = " << planarScenarioFile(7, "request", 3) << "\n"
                           << "[benchmark]\ntime_limit = 60\nmem_limit = 5\nrun_count = 1\nsimplify = false\n"
                           << "[planner]\nlatticearastar =\nlatticearastar.primitive_length = 0.002\n"
                           << "latticearastar.goal_connection = 0\nlatticearastar.heuristic = joint\n";

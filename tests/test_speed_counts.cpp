@@ -27,6 +27,7 @@
 #include "burstar/search/joint_lattice_graph.h"
 
 #include "counting_allocator.h"
+#include "config_problems.h"
 
 namespace ob = ompl::base;
 using namespace burstar;
@@ -34,24 +35,6 @@ using namespace burstar;
 namespace
 {
     constexpr double kDegree = 3.14159265358979323846 / 180.0;
-    const std::string kConfigs = std::string(BURSTAR_SOURCE_DIR) + "/configs/";
-
-    PlanningProblem loadPlanar(int dof, int scene)
-    {
-        const std::string arm = "planar_" + std::to_string(dof) + "dof";
-        const std::string id = "000" + std::to_string(scene);
-        return loadPlanningProblem(kConfigs + "robots/" + arm + "/" + arm + ".urdf", "",
-                                   kConfigs + "scenarios/" + arm + "/scene" + id + ".yaml",
-                                   kConfigs + "scenarios/" + arm + "/request" + id + ".yaml");
-    }
-
-    PlanningProblem loadPanda(const std::string &scene)
-    {
-        const std::string dir = kConfigs + "scenarios/mbm_panda/" + scene + "/";
-        return loadPlanningProblem(kConfigs + "robots/panda/panda_spherized.urdf",
-                                   kConfigs + "robots/panda/panda.srdf", dir + "scene0001.yaml",
-                                   dir + "request0001.yaml");
-    }
 
     // A planar three-link arm whose middle link is a box and last link a cylinder: no sweeps, the generic path.
     PlanningProblem loadSolidArm()
@@ -209,10 +192,10 @@ namespace
 TEST_F(SpeedCounts, JointMotionValidatorAnswersAndCountsAsDiscreteMotionValidator)
 {
     for (const auto &[name, problem] : std::vector<std::pair<std::string, PlanningProblem>>{
-             {"7DoF_HARD", loadPlanar(7, 3)},
-             {"2DoF_HARD", loadPlanar(2, 3)},
-             {"Panda bookshelf_small", loadPanda("bookshelf_small_panda")},
-             {"Panda cage", loadPanda("cage_panda")},
+             {"7DoF_HARD", burstar_test::loadPlanar(7, 3)},
+             {"2DoF_HARD", burstar_test::loadPlanar(2, 3)},
+             {"Panda bookshelf_small", burstar_test::loadPanda("bookshelf_small_panda")},
+             {"Panda cage", burstar_test::loadPanda("cage_panda")},
              {"arm with a box and a cylinder", loadSolidArm()}})
     {
         SCOPED_TRACE(name);
@@ -223,7 +206,7 @@ TEST_F(SpeedCounts, JointMotionValidatorAnswersAndCountsAsDiscreteMotionValidato
 
 TEST_F(SpeedCounts, PlanningProblemsCheckMotionsWithTheJointMotionValidator)
 {
-    const PlanningProblem problem = loadPlanar(7, 3);
+    const PlanningProblem problem = burstar_test::loadPlanar(7, 3);
     const auto validator = problem.setup->getSpaceInformation()->getMotionValidator();
     EXPECT_NE(dynamic_cast<const JointMotionValidator *>(validator.get()), nullptr);
 }
@@ -243,7 +226,7 @@ TEST_F(SpeedCounts, SearchesExpandTheSameStatesWithEitherValidator)
                          Case{7, 2, true, 12, 4000}, Case{2, 3, true, 4, 100000}, Case{2, 2, false, 6, 100000}})
     {
         SCOPED_TRACE(std::to_string(c.dof) + "-DoF scene " + std::to_string(c.scene) + (c.burs ? " burs" : " fixed"));
-        PlanningProblem problem = loadPlanar(c.dof, c.scene);
+        PlanningProblem problem = burstar_test::loadPlanar(c.dof, c.scene);
         const auto si = problem.setup->getSpaceInformation();
         const SearchRecord reference =
             searchWith(problem, std::make_shared<ob::DiscreteMotionValidator>(si), c.burs, c.degrees, c.budget);
@@ -260,7 +243,8 @@ TEST_F(SpeedCounts, ClearanceReportRadiiAreTheRobotModels)
 {
     // The clearance query computes the enclosing radii from the sphere centres it placed; RobotModel computes
     // them shape by shape from the link poses. The same bound, up to rounding.
-    for (PlanningProblem problem : {loadPlanar(7, 3), loadPlanar(2, 2), loadPanda("bookshelf_small_panda")})
+    for (PlanningProblem problem : {burstar_test::loadPlanar(7, 3), burstar_test::loadPlanar(2, 2),
+                                    burstar_test::loadPanda("bookshelf_small_panda")})
     {
         const RobotModel &robot = *problem.robot;
         std::mt19937 rng(5);
@@ -293,7 +277,7 @@ TEST_F(SpeedCounts, SteadyStateExpansionsAllocateNothingButLatticeGrowth)
         const bool burs = layers > 0;
         const std::string name = burs ? "BurPrimitives, " + std::to_string(layers) + " layers" : "FixedPrimitives";
         SCOPED_TRACE(name);
-        PlanningProblem problem = loadPlanar(7, 3);
+        PlanningProblem problem = burstar_test::loadPlanar(7, 3);
         const ob::SpaceInformationPtr &si = problem.setup->getSpaceInformation();
         si->setup();
         BurPrimitives::Options burOptions;
@@ -335,7 +319,7 @@ TEST_F(SpeedCounts, SteadyStateExpansionsAllocateNothingButLatticeGrowth)
 TEST_F(SpeedCounts, DiscreteMotionValidatorAllocatesPerMotionJointMotionValidatorDoesNot)
 {
     // Why the problem has a motion validator of its own: OMPL 1.5.2 allocates a state and a queue per motion.
-    PlanningProblem problem = loadPlanar(7, 3);
+    PlanningProblem problem = burstar_test::loadPlanar(7, 3);
     const ob::SpaceInformationPtr &si = problem.setup->getSpaceInformation();
     si->setup();
     ob::DiscreteMotionValidator ompl(si);

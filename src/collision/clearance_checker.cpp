@@ -87,24 +87,31 @@ namespace burstar
         return !world_->contact(q, CollisionWorld::threadScratch(), options_.checkSelfCollision);
     }
 
-    bool ClearanceValidityChecker::isValid(const ob::State *state) const
+    const double *ClearanceValidityChecker::jointVector(const ob::State *state) const
     {
-        collisionChecks_.fetch_add(1, std::memory_order_relaxed);
-        if (!si_->satisfiesBounds(state))
-            return false;
         // In a plain RealVectorStateSpace the state's values are the joint vector already.
         if (plainRealVector_)
-            return collisionFree(state->as<ob::RealVectorStateSpace::StateType>()->values);
+            return state->as<ob::RealVectorStateSpace::StateType>()->values;
         double *q = jointBuffer(map_.size());
         map_.toVector(state, q);
-        return collisionFree(q);
+        return q;
+    }
+
+    bool ClearanceValidityChecker::checkState(const ob::State *state, const double *q) const
+    {
+        collisionChecks_.fetch_add(1, std::memory_order_relaxed);
+        return si_->satisfiesBounds(state) && collisionFree(q);
+    }
+
+    bool ClearanceValidityChecker::isValid(const ob::State *state) const
+    {
+        return checkState(state, jointVector(state));
     }
 
     bool ClearanceValidityChecker::isValidRemembered(const ob::State *state) const
     {
         CollisionScratch &scratch = CollisionWorld::threadScratch();
-        double *q = jointBuffer(map_.size());
-        map_.toVector(state, q);
+        const double *q = jointVector(state);
         std::vector<double> &remembered = scratch.rememberedValid;
         if (scratch.rememberedWorld == world_->id() && remembered.size() == map_.size() &&
             std::equal(remembered.begin(), remembered.end(), q))
@@ -112,7 +119,7 @@ namespace burstar
             collisionChecks_.fetch_add(1, std::memory_order_relaxed);
             return true;
         }
-        const bool valid = isValid(state);
+        const bool valid = checkState(state, q);
         if (valid)
         {
             remembered.assign(q, q + map_.size());
@@ -125,8 +132,7 @@ namespace burstar
     {
         collisionChecks_.fetch_add(1, std::memory_order_relaxed);
         distanceQueries_.fetch_add(1, std::memory_order_relaxed);
-        double *q = jointBuffer(map_.size());
-        map_.toVector(state, q);
+        const double *q = jointVector(state);
         CollisionScratch &scratch = CollisionWorld::threadScratch();
         world_->prepare(q, scratch);
         const double distance = world_->worldDistance(scratch).distance;
@@ -139,8 +145,7 @@ namespace burstar
     double ClearanceValidityChecker::clearance(const ob::State *state) const
     {
         distanceQueries_.fetch_add(1, std::memory_order_relaxed);
-        double *q = jointBuffer(map_.size());
-        map_.toVector(state, q);
+        const double *q = jointVector(state);
         CollisionScratch &scratch = CollisionWorld::threadScratch();
         world_->prepare(q, scratch);
         return world_->worldDistance(scratch).distance - margin_;
@@ -150,9 +155,7 @@ namespace burstar
                                                     double stopBelow) const
     {
         distanceQueries_.fetch_add(1, std::memory_order_relaxed);
-        double *q = jointBuffer(map_.size());
-        map_.toVector(state, q);
-        const bool free = fillReport(q, report, stopBelow);
+        const bool free = fillReport(jointVector(state), report, stopBelow);
         return free && si_->satisfiesBounds(state);
     }
 

@@ -90,6 +90,10 @@ namespace burstar
 
         bool collisionFree(const double *q) const;
         bool fillReport(const double *q, ClearanceReport &report, double stopBelow) const;
+        // The state's joint vector: its own values in a plain RealVectorStateSpace, else this thread's buffer.
+        const double *jointVector(const ompl::base::State *state) const;
+        // isValid on a state and its joint vector.
+        bool checkState(const ompl::base::State *state, const double *q) const;
         mutable std::atomic<std::size_t> distanceQueries_{0};
         mutable std::atomic<std::size_t> collisionChecks_{0};
     };
