@@ -21,4 +21,8 @@ if(BURSTAR_BUILD_BENCH)
   target_link_libraries(burstar_overshoot PRIVATE burstar)
   target_compile_options(burstar_overshoot PRIVATE -Wall -Wextra)
   target_compile_definitions(burstar_overshoot PRIVATE BURSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Issue 13's table: repeated solve() calls and cost thresholds (docs/results.md, "The anytime contract").
+  add_executable(burstar_anytime_contract ${CMAKE_CURRENT_SOURCE_DIR}/anytime_contract.cpp)
+  target_link_libraries(burstar_anytime_contract PRIVATE burstar)
+  target_compile_options(burstar_anytime_contract PRIVATE -Wall -Wextra)
 endif()

@@ -131,7 +131,9 @@ TEST_F(GenericPlanners, LatticeOptimumEqualsIndependentDijkstra)
         const auto status = planner->solve(ob::timedPlannerTerminationCondition(30.0));
         ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
         EXPECT_NEAR(solutionLength(p), dijkstraCost(p, start, goal, delta), 1e-9) << "delta " << delta;
-        EXPECT_TRUE(p.pdef->hasOptimizedSolution());
+        // Optimal in the lattice, which is not OMPL's "optimized": path length's default threshold (0) is unmet.
+        EXPECT_TRUE(planner->latticeOptimal());
+        EXPECT_FALSE(p.pdef->hasOptimizedSolution());
     }
 }
 
@@ -152,7 +154,7 @@ TEST_F(GenericPlanners, ExperienceHeuristicEndsNoWorseThanTheLatticeOptimum)
         const auto *arastar = dynamic_cast<burstar::ARAStarPlanner *>(planner.get());
         EXPECT_EQ(arastar->getHeuristic(), "experience");
         EXPECT_DOUBLE_EQ(arastar->currentEpsilon(), 1.0);
-        EXPECT_TRUE(p.pdef->hasOptimizedSolution());
+        EXPECT_TRUE(arastar->latticeOptimal());
         EXPECT_LE(solutionLength(p), dijkstraCost(p, start, goal, 0.1) + 1e-9) << name;
         EXPECT_TRUE(p.pdef->getSolutionPath()->as<og::PathGeometric>()->check());
     }

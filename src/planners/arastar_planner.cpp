@@ -36,7 +36,7 @@ namespace burstar
     }  // namespace
 
     ARAStarPlanner::ARAStarPlanner(const ob::SpaceInformationPtr &si, const std::string &name)
-      : ob::Planner(si, name), planningTime_(kInf), repairTime_(kInf), publishedCost_(kInf), bestCost_(kInf)
+      : ob::Planner(si, name), planningTime_(kInf), repairTime_(kInf), bestCost_(kInf)
     {
         specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
         specs_.approximateSolutions = false;
@@ -189,31 +189,37 @@ namespace burstar
     {
         Planner::setup();
         map_ = std::make_unique<JointVectorMap>(si_->getStateSpace());
-        releaseSearch();
+        forgetSearch();
         if (pdef_)
-        {
-            if (pdef_->hasOptimizationObjective())
-                opt_ = pdef_->getOptimizationObjective();
-            else
-            {
-                opt_ = std::make_shared<ob::PathLengthOptimizationObjective>(si_);
-                pdef_->setOptimizationObjective(opt_);
-            }
-        }
+            takeObjective();
         else
             setup_ = false;
-        searchStarted_ = false;
     }
 
     void ARAStarPlanner::clear()
     {
         Planner::clear();
+        forgetSearch();
+    }
+
+    void ARAStarPlanner::forgetSearch()
+    {
+        releaseSearch();
         searchStarted_ = false;
+        iterationSolved_ = false;
+        bestPath_.reset();
+        queryGoal_.reset();
+        queryProblem_.reset();
+        queryStart_.clear();
+        queryGoalState_.clear();
         firstSolutionTime_ = 0.0;
         firstSolutionExpansions_ = 0;
-        publishedCost_ = kInf;
         exhausted_ = false;
         memoryLimitHit_ = false;
+        guideTime_ = 0.0;
+        guideWaypoints_ = 0;
+        experienceWeightUsed_ = 0.0;
+        experienceActive_ = false;
         bestCost_ = kInf;
         epsilon_ = 0.0;
         expansions_ = 0;
@@ -221,7 +227,51 @@ namespace burstar
         distanceQueries_ = 0;
         collisionChecks_ = 0;
         latticeStates_ = 0;
-        releaseSearch();
+    }
+
+    void ARAStarPlanner::takeObjective()
+    {
+        // Read at every solve, as the problem definition's objective (or its threshold) may change in between.
+        if (pdef_->hasOptimizationObjective())
+            opt_ = pdef_->getOptimizationObjective();
+        else
+        {
+            opt_ = std::make_shared<ob::PathLengthOptimizationObjective>(si_);
+            pdef_->setOptimizationObjective(opt_);
+        }
+        if (bestPath_)
+            bestCost_.store(bestPath_->cost(opt_).value());
+    }
+
+    bool ARAStarPlanner::queryChanged() const
+    {
+        if (pdef_->getGoal() != queryGoal_)
+            return true;
+        if (queryGoal_->hasType(ob::GOAL_STATE) &&
+            map_->toVector(queryGoal_->as<ob::GoalState>()->getState()) != queryGoalState_)
+            return true;
+        for (unsigned int i = 0; i < pdef_->getStartStateCount(); ++i)
+            if (map_->toVector(pdef_->getStartState(i)) == queryStart_)
+                return false;
+        return true;
+    }
+
+    void ARAStarPlanner::startNewQuery()
+    {
+        // OMPL's planners pick up added start and goal states through pis_ but keep the ones they already have,
+        // so that a start replaced on the same problem definition goes unnoticed without clear() or clearQuery().
+        // The lattice is anchored at one start and searched towards one goal: another query is another search.
+        OMPL_WARN("%s: the start or goal changed since the last solve() without clear(): starting a new search",
+                  getName().c_str());
+        if (queryProblem_.lock() == pdef_ && pdef_->getSolutionCount() > 0)
+        {
+            // What the problem definition holds answers the previous query; left there, getSolutionPath() could
+            // return a path from the old start after this call says EXACT_SOLUTION.
+            OMPL_WARN("%s: removing the %u solution path(s) of the previous query from the problem definition",
+                      getName().c_str(), (unsigned int)pdef_->getSolutionCount());
+            pdef_->clearSolutionPaths();
+        }
+        clear();
     }
 
     ob::PlannerStatus ARAStarPlanner::startSearch(const ob::PlannerTerminationCondition &ptc)
@@ -262,6 +312,14 @@ namespace burstar
         {
             OMPL_ERROR("%s: no valid goal state", getName().c_str());
             return ob::PlannerStatus::INVALID_GOAL;
+        }
+        if (ptc())
+        {
+            // Nothing is built (a guide path cut short now would weaken the whole search); the next solve() reads
+            // the start and goal again.
+            pis_.restart();
+            OMPL_INFORM("%s: the termination condition is already true: no search started", getName().c_str());
+            return ob::PlannerStatus::TIMEOUT;
         }
 
         std::function<bool(const double *)> inRegion;
@@ -315,6 +373,11 @@ namespace burstar
         search_->recordExpansions(recordExpansions_);
         search_->reset(searchOptions_);
         searchStarted_ = true;
+        queryProblem_ = pdef_;
+        queryGoal_ = goal;
+        queryStart_ = startValues;
+        if (goal->hasType(ob::GOAL_STATE))
+            queryGoalState_ = map_->toVector(goal->as<ob::GoalState>()->getState());
         return ob::PlannerStatus::UNKNOWN;
     }
 
@@ -328,12 +391,29 @@ namespace burstar
         latticeStates_ = graph_->stateCount();
     }
 
-    void ARAStarPlanner::publishSolution()
+    bool ARAStarPlanner::heuristicAdmissible() const
     {
-        const std::vector<StateId> states = search_->path();
+        // The joint distance never exceeds the Euclidean edge cost; the paper's scaled heuristic over-estimates
+        // its L1 costs.
+        return graphOptions_.edgeCost == EdgeCost::Euclidean && heuristicScale_ <= 1.0;
+    }
+
+    bool ARAStarPlanner::latticeOptimal() const
+    {
+        return bestPath_ && search_ && search_->finished() && !experienceActive_ && heuristicAdmissible() &&
+               searchOptions_.finalEpsilon <= 1.0;
+    }
+
+    bool ARAStarPlanner::objectiveSatisfied() const
+    {
+        return bestPath_ && opt_->isSatisfied(bestPath_->cost(opt_));
+    }
+
+    void ARAStarPlanner::offerPath()
+    {
         auto path = std::make_shared<og::PathGeometric>(si_);
         ob::State *state = si_->allocState();
-        for (const StateId id : states)
+        for (const StateId id : search_->path())
         {
             if (graph_->isTerminal(id))
                 continue;
@@ -342,17 +422,14 @@ namespace burstar
         }
         si_->freeState(state);
 
+        // ARA*'s own cost falls with every iteration; the objective's need not follow it (the paper's L1 edge
+        // cost, or an objective other than path length), and a worse path is never published.
         const ob::Cost cost = path->cost(opt_);
-        const bool optimal = search_->finished() && !experienceActive_;
-        if (!(cost.value() < publishedCost_) && !optimal)
+        if (bestPath_ && !opt_->isCostBetterThan(cost, bestPath_->cost(opt_)))
             return;
-        publishedCost_ = std::min(publishedCost_, cost.value());
-        bestCost_.store(publishedCost_);
-
-        ob::PlannerSolution solution(path);
-        solution.setPlannerName(getName());
-        solution.setOptimized(opt_, cost, optimal);
-        pdef_->addSolutionPath(solution);
+        bestPath_ = path;
+        bestCost_.store(cost.value());
+        addSolution(cost);
         if (const auto &callback = pdef_->getIntermediateSolutionCallback())
         {
             // Start to goal, both included (OMPL's planners differ here; see docs/api.md).
@@ -361,22 +438,56 @@ namespace burstar
         }
     }
 
+    void ARAStarPlanner::addSolution(const ob::Cost &cost)
+    {
+        ob::PlannerSolution solution(bestPath_);
+        solution.setPlannerName(getName());
+        solution.setOptimized(opt_, cost, opt_->isSatisfied(cost));
+        pdef_->addSolutionPath(solution);
+    }
+
+    void ARAStarPlanner::publishBest()
+    {
+        // The caller may have cleared the solutions, or changed the cost threshold, since the path was added.
+        const ob::Cost cost = bestPath_->cost(opt_);
+        const bool satisfied = opt_->isSatisfied(cost);
+        for (const ob::PlannerSolution &solution : pdef_->getSolutions())
+            if (solution.path_ == bestPath_ && solution.optimized_ == satisfied)
+                return;
+        addSolution(cost);
+    }
+
     ob::PlannerStatus ARAStarPlanner::solve(const ob::PlannerTerminationCondition &ptc)
     {
         checkValidity();
+        takeObjective();
         const auto started = std::chrono::steady_clock::now();
+        if (searchStarted_ && queryChanged())
+            startNewQuery();
         if (!searchStarted_)
         {
             const ob::PlannerStatus status = startSearch(ptc);
             if (status != ob::PlannerStatus::UNKNOWN)
                 return status;
         }
-        else if (search_->finished() || exhausted_)
-            return publishedCost_ < kInf ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::TIMEOUT;
+        if (!exhausted_)
+            continueSearch(ptc, started);
 
-        const double firstDeadline = planningTime_;
-        const double totalDeadline = repairTime_;
-        bool timeUp = false;
+        if (memoryLimitHit_)
+            OMPL_WARN("%s: memory limit: stopped at max_states = %lu lattice states", getName().c_str(), maxStates_);
+        updateProgress();
+        OMPL_INFORM("%s: %lu expansions, %lu states, epsilon %g, cost %s%s", getName().c_str(),
+                    (unsigned long)search_->expansions(), (unsigned long)graph_->stateCount(), search_->epsilon(),
+                    toString(bestCost_.load()).c_str(), latticeOptimal() ? " (optimal in the lattice)" : "");
+        if (!bestPath_)
+            return ob::PlannerStatus::TIMEOUT;
+        publishBest();
+        return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+
+    void ARAStarPlanner::continueSearch(const ob::PlannerTerminationCondition &ptc,
+                                        std::chrono::steady_clock::time_point started)
+    {
         const auto stop = [&]() {
             updateProgress();
             if (ptc())
@@ -386,68 +497,57 @@ namespace burstar
                 memoryLimitHit_ = true;
                 return true;
             }
-            const double elapsed = secondsSince(started);
-            timeUp = elapsed >= (publishedCost_ < kInf ? totalDeadline : firstDeadline);
-            return timeUp;
+            return secondsSince(started) >= (bestPath_ ? repairTime_ : planningTime_);
         };
 
-        for (;;)
+        // Stops when the objective is satisfied, when the lattice optimum is reached, when repair_time is 0 once a
+        // path is known, or at stop(); called again, it goes on where it stopped.
+        while (!objectiveSatisfied())
         {
-            const ARAStar::Outcome outcome = search_->search(stop);
-            updateProgress();
-            if (outcome == ARAStar::Outcome::Solved)
+            if (iterationSolved_)
             {
-                if (publishedCost_ == kInf)
-                {
-                    firstSolutionTime_ = secondsSince(started);
-                    firstSolutionExpansions_ = search_->expansions();
-                }
-                publishSolution();
+                if ((search_->finished() && !experienceActive_) || repairTime_ == 0.0)
+                    return;
                 if (experienceActive_)
                 {
                     // The experience heuristic found the first path fast but is not admissible: the repair
                     // iterations, down to eps = 1, run on the joint-distance heuristic.
                     experienceActive_ = false;
                     search_->replaceHeuristic(*repairHeuristic_);
-                    if (repairTime_ == 0.0)
-                        break;
-                    search_->nextIteration();
-                    if (stop())
-                        break;
-                    continue;
                 }
-                if (search_->finished() || repairTime_ == 0.0 || opt_->isSatisfied(ob::Cost(publishedCost_)))
-                    break;
                 search_->nextIteration();
+                iterationSolved_ = false;
                 if (stop())
-                    break;
-                continue;
+                    return;
             }
+            const ARAStar::Outcome outcome = search_->search(stop);
+            updateProgress();
+            if (outcome == ARAStar::Outcome::Interrupted)
+                return;
             if (outcome == ARAStar::Outcome::Exhausted)
             {
                 exhausted_ = true;
-                if (publishedCost_ == kInf)
+                if (!bestPath_)
                     OMPL_INFORM("%s: the lattice holds no path to the goal (%lu states); try a shorter "
                                 "primitive_length", getName().c_str(), (unsigned long)graph_->stateCount());
+                return;
             }
-            break;
+            if (!bestPath_)
+            {
+                firstSolutionTime_ = secondsSince(started);
+                firstSolutionExpansions_ = search_->expansions();
+            }
+            offerPath();
+            iterationSolved_ = true;
         }
-        if (memoryLimitHit_)
-            OMPL_WARN("%s: memory limit: stopped at max_states = %lu lattice states", getName().c_str(), maxStates_);
-        updateProgress();
-        latticeStates_ = graph_->stateCount();
-        OMPL_INFORM("%s: %lu expansions, %lu states, epsilon %g, cost %s", getName().c_str(),
-                    (unsigned long)search_->expansions(), (unsigned long)graph_->stateCount(), search_->epsilon(),
-                    toString(publishedCost_).c_str());
-        return publishedCost_ < kInf ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::TIMEOUT;
     }
 
     void ARAStarPlanner::getPlannerData(ob::PlannerData &data) const
     {
         Planner::getPlannerData(data);
-        data.properties["first solution time REAL"] = publishedCost_ < kInf ? toString(firstSolutionTime_) : "inf";
+        data.properties["first solution time REAL"] = bestPath_ ? toString(firstSolutionTime_) : "inf";
         data.properties["first solution expansions INTEGER"] =
-            publishedCost_ < kInf ? std::to_string(firstSolutionExpansions_) : "";
+            bestPath_ ? std::to_string(firstSolutionExpansions_) : "";
         data.properties["final expansions INTEGER"] = std::to_string(expansions_.load());
         data.properties["final epsilon REAL"] = toString(epsilon_.load());
         data.properties["lattice states INTEGER"] = std::to_string(latticeStates_);
@@ -456,6 +556,7 @@ namespace burstar
         data.properties["experience weight REAL"] = toString(experienceWeightUsed_);
         data.properties["search exhausted BOOLEAN"] = exhausted_ ? "1" : "0";
         data.properties["memory limit reached BOOLEAN"] = memoryLimitHit_ ? "1" : "0";
+        data.properties["lattice optimal BOOLEAN"] = latticeOptimal() ? "1" : "0";
     }
 
     std::vector<std::vector<double>> ARAStarPlanner::expandedStates() const

@@ -23,6 +23,14 @@ namespace burstar
     /// repair_time [s, measured from the start of solve; repair_time 0 stops at the first solution; both
     /// unbounded by default], goal_connection, goal_samples (targets drawn from a sampleable goal region),
     /// max_states (a memory budget), preset ("default" or "paper").
+    ///
+    /// The anytime contract, as OMPL's RRTstar and BITstar keep it: every solve() that returns EXACT_SOLUTION
+    /// leaves the best path found in the problem definition (published again when the caller cleared the
+    /// solutions), marked optimized when the objective's cost threshold is met (opt->isSatisfied). A solve()
+    /// without clear() goes on with the same search and never publishes a worse path; it returns as soon as the
+    /// threshold is met, and otherwise repairs until epsilon reaches its final value or the termination condition
+    /// holds. A changed start or goal starts a new search (see startNewQuery). clearQuery() is clear(): the
+    /// lattice and the search are anchored at the start and made for the goal, so nothing carries over.
     class ARAStarPlanner : public ompl::base::Planner
     {
     public:
@@ -74,6 +82,9 @@ namespace burstar
         double currentEpsilon() const { return epsilon_.load(); }
         double bestCost() const { return bestCost_.load(); }
         bool searchExhausted() const { return exhausted_; }
+        /// The last iteration ran at the final epsilon (1 by default) on an admissible heuristic: the path is the
+        /// cheapest in the lattice. Not OMPL's "optimized", which means the objective's threshold is met.
+        bool latticeOptimal() const;
         bool memoryLimitReached() const { return memoryLimitHit_; }
 
         /// Expanded states in order of first expansion (joint values), recorded when record is set before
@@ -97,7 +108,21 @@ namespace burstar
 
     private:
         ompl::base::PlannerStatus startSearch(const ompl::base::PlannerTerminationCondition &ptc);
-        void publishSolution();
+        void continueSearch(const ompl::base::PlannerTerminationCondition &ptc,
+                            std::chrono::steady_clock::time_point started);
+        /// The search's path, kept and published if it is better than the best so far by the objective.
+        void offerPath();
+        void addSolution(const ompl::base::Cost &cost);
+        /// Adds the best path to the problem definition unless it holds it already, with its current flag.
+        void publishBest();
+        void takeObjective();
+        bool objectiveSatisfied() const;
+        bool heuristicAdmissible() const;
+        /// Whether the problem definition's start or goal differs from those the search was made for.
+        bool queryChanged() const;
+        /// A new search for a changed start or goal; the previous query's paths leave the problem definition.
+        void startNewQuery();
+        void forgetSearch();
         void updateProgress();
         void releaseSearch();
 
@@ -130,12 +155,18 @@ namespace burstar
         std::unique_ptr<ARAStar> search_;
         ompl::base::OptimizationObjectivePtr opt_;
         bool searchStarted_{false};
+        bool iterationSolved_{false};  ///< the current iteration has succeeded: nextIteration() comes next
+        // The query the search answers.
+        std::weak_ptr<const ompl::base::ProblemDefinition> queryProblem_;
+        ompl::base::GoalPtr queryGoal_;
+        std::vector<double> queryStart_;
+        std::vector<double> queryGoalState_;  ///< a GoalState's state, which can change in place
         ompl::base::State *goalScratch_{nullptr};  ///< for goal-region tests of lattice states
         std::size_t latticeStates_{0};
 
         double firstSolutionTime_{0.0};
         std::uint64_t firstSolutionExpansions_{0};
-        double publishedCost_;
+        ompl::base::PathPtr bestPath_;  ///< the best path of this query by the objective, null before one
         bool exhausted_{false};
         bool memoryLimitHit_{false};
 
