@@ -1,8 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per test file; each sees the source tree and the shared data set beside the checkout.
-get_filename_component(BURSTAR_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+# One executable per test file; each sees the source tree and the shared material beside the checkout, which only
+# the tests that cross-check the project's copies against it read (they skip when it is absent: shared_material.h).
+get_filename_component(BURSTAR_SHARED_DEFAULT "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+set(BURSTAR_SHARED_DIR "${BURSTAR_SHARED_DEFAULT}" CACHE PATH
+    "The material the project's copies come from, for the tests' cross-checks (optional)")
 file(GLOB BURSTAR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(test_source ${BURSTAR_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)

@@ -17,13 +17,14 @@
 #include "burstar/error.h"
 #include "burstar/robot/robot_model.h"
 #include "burstar/robot/urdf_loader.h"
+#include "shared_material.h"
 
 using namespace burstar;
 
 namespace
 {
     const std::string sourceDir = BURSTAR_SOURCE_DIR;
-    const std::string sharedDir = BURSTAR_SHARED_DIR;
+    const std::string sharedDir = burstar_test::sharedDir();
     constexpr double pi = 3.14159265358979323846;
 
     std::string robotFile(const std::string &relative)
@@ -776,6 +777,7 @@ TEST(RobotModel, ConstructorRejectsInconsistentInput)
 
 TEST(Loader, EveryUrdfUnderSharedLoads)
 {
+    BURSTAR_NEEDS_SHARED_DIR();
     int loaded = 0;
     for (const auto &entry : std::filesystem::recursive_directory_iterator(sharedDir))
     {
@@ -798,6 +800,7 @@ TEST(Loader, EveryUrdfUnderSharedLoads)
 
 TEST(Loader, ConfigCopiesAreUnchanged)
 {
+    BURSTAR_NEEDS_SHARED_DIR();
     const std::pair<const char *, const char *> copies[] = {
         {"planar_2dof/planar_2dof.urdf", "datasets/paper_planar/planar_2dof/planar_2dof.urdf"},
         {"planar_7dof/planar_7dof.urdf", "datasets/paper_planar/planar_7dof/planar_7dof.urdf"},

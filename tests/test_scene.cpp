@@ -10,13 +10,14 @@
 
 #include "burstar/error.h"
 #include "burstar/scene/scene.h"
+#include "shared_material.h"
 
 namespace fs = std::filesystem;
 using namespace burstar;
 
 namespace
 {
-    const fs::path sharedDatasets = fs::path(BURSTAR_SHARED_DIR) / "datasets";
+    const fs::path sharedDatasets = fs::path(burstar_test::sharedDir()) / "datasets";
     const fs::path scenarios = fs::path(BURSTAR_SOURCE_DIR) / "configs" / "scenarios";
 
     bool startsWith(const std::string &text, const std::string &prefix)
@@ -112,6 +113,7 @@ namespace
 
 TEST(SceneFiles, EverySharedDatasetFileLoads)
 {
+    BURSTAR_NEEDS_SHARED_DIR();
     // 7 MotionBenchMaker scenes x 3 problems + 2 planar robots x 3 problems, a scene and a request each.
     EXPECT_GE(loadAllUnder(sharedDatasets), 2u * (21u + 6u)) << sharedDatasets;
 }
@@ -123,6 +125,7 @@ TEST(SceneFiles, EveryScenarioFileLoads)
 
 TEST(SceneFiles, ScenarioCopiesEqualTheirSources)
 {
+    BURSTAR_NEEDS_SHARED_DIR();
     std::size_t compared = 0;
     auto compareTree = [&](const fs::path &copies, const fs::path &sources)
     {
