@@ -14,6 +14,7 @@ foreach(test_source ${BURSTAR_TEST_SOURCES})
   target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${test_name} PRIVATE
     BURSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BURSTAR_SHARED_DIR="${BURSTAR_SHARED_DIR}"
+    BURSTAR_VERSION="${PROJECT_VERSION}"
     BURSTAR_CLI="$<TARGET_FILE:burstar_cli>")
   add_dependencies(${test_name} burstar_cli)
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

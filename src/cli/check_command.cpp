@@ -96,6 +96,8 @@ namespace burstar::cli
                 argument = argument.substr(0, equals);
                 inlineValue = true;
             }
+            if (argument.rfind("--", 0) != 0)
+                throw UsageError("unexpected argument '" + argument + "' (try burstar check --help)");
             if (std::find(known.begin(), known.end(), argument) == known.end())
                 throw UsageError("unknown option '" + argument + "' (try burstar check --help)");
             if (!inlineValue)

@@ -25,7 +25,13 @@ namespace burstar::cli
         for (const Command &command : commands())
             out << "  " << command.name << std::string(10 - std::min<std::size_t>(9, command.name.size()), ' ')
                 << command.summary << "\n";
-        out << "\nburstar COMMAND --help describes a command's options.\n";
+        out << "\nburstar COMMAND --help describes a command's options; burstar --version prints the version and\n"
+               "the commit the tool was built from.\n";
+    }
+
+    void printVersion(std::ostream &out)
+    {
+        out << "burstar " << BURSTAR_VERSION << "\ncommit " << buildCommit() << "\n";
     }
 
     int runGuarded(const Command &command, int argc, char **argv)

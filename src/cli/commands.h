@@ -29,6 +29,8 @@ namespace burstar::cli
 
     const std::vector<Command> &commands();
     void printUsage(std::ostream &out);
+    /// "burstar VERSION" and the commit the tool was built from, one per line.
+    void printVersion(std::ostream &out);
 
     /// Runs a command, mapping InputError to exit 1 and UsageError to exit 2 with one line on stderr.
     int runGuarded(const Command &command, int argc, char **argv);

@@ -7,10 +7,21 @@
 int main(int argc, char **argv)
 {
     using namespace burstar::cli;
-    if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))
+    // Usage asked for goes to stdout; usage as the answer to a wrong call goes to stderr, keeping stdout for JSON.
+    if (argc < 2)
+    {
+        printUsage(std::cerr);
+        return kExitUsage;
+    }
+    if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))
     {
         printUsage(std::cout);
-        return argc < 2 ? kExitUsage : kExitOk;
+        return kExitOk;
+    }
+    if (!std::strcmp(argv[1], "--version"))
+    {
+        printVersion(std::cout);
+        return kExitOk;
     }
     for (const Command &command : commands())
         if (command.name == argv[1])

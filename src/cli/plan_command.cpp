@@ -58,11 +58,17 @@ namespace burstar::cli
 
         constexpr double kDefaultTime = 10.0;
 
-        void applySetting(ob::Planner &planner, const std::string &setting)
+        void requireKeyValue(const std::string &setting)
         {
             const std::size_t equals = setting.find('=');
             if (equals == std::string::npos || equals == 0)
                 throw UsageError("--set expects KEY=VALUE, got '" + setting + "'");
+        }
+
+        void applySetting(ob::Planner &planner, const std::string &setting)
+        {
+            requireKeyValue(setting);
+            const std::size_t equals = setting.find('=');
             const std::string key = setting.substr(0, equals);
             const std::string value = setting.substr(equals + 1);
             if (!planner.params().hasParam(key))
@@ -176,6 +182,9 @@ namespace burstar::cli
         if (!options.positional().empty())
             throw UsageError("unexpected argument '" + options.positional().front() + "'");
         options.require({"--robot", "--scene", "--request"}, "plan");
+        // Usage is judged before any file is read.
+        for (const std::string &setting : options.all("--set"))
+            requireKeyValue(setting);
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
         PlanningProblem problem = loadPlanningProblem(options.get("--robot"), options.get("--srdf"),
