@@ -29,8 +29,9 @@ namespace burstar
     /// solutions), marked optimized when the objective's cost threshold is met (opt->isSatisfied). A solve()
     /// without clear() goes on with the same search and never publishes a worse path; it returns as soon as the
     /// threshold is met, and otherwise repairs until epsilon reaches its final value or the termination condition
-    /// holds. A changed start or goal starts a new search (see startNewQuery). clearQuery() is clear(): the
-    /// lattice and the search are anchored at the start and made for the goal, so nothing carries over.
+    /// holds. A start or goal changed on the problem definition starts a new search and takes the previous
+    /// query's paths out of it. clearQuery() is clear(): the lattice and the search are anchored at the start and
+    /// made for the goal, so nothing carries over.
     class ARAStarPlanner : public ompl::base::Planner
     {
     public:
