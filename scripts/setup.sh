@@ -7,7 +7,7 @@ packages=(
   liburdfdom-dev libtinyxml-dev libboost-program-options-dev libboost-filesystem-dev
   libboost-system-dev libboost-serialization-dev
   libyaml-cpp-dev libgtest-dev libbenchmark-dev
-  python3 python3-matplotlib python3-numpy sqlite3
+  python3 python3-matplotlib python3-numpy sqlite3 valgrind
   clang-14 libclang-rt-14-dev llvm-14
 )
 missing=()

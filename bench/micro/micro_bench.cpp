@@ -16,8 +16,14 @@
 //
 // IdealNarrowphase is the floor a clearance query is compared with: only the FCL distance calls it cannot avoid,
 // one per link (the link's nearest shape-obstacle pair, found beforehand), on precomputed poses.
+//
+// BURSTAR_MICRO_ITERATIONS=N runs every benchmark for exactly N iterations (a *Search iteration is a whole
+// search of kSearchBudget expansions) instead of as long as timing needs: instruction counts under callgrind
+// (scripts/micro_counts.sh) then do not depend on the machine's speed.
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <string>
 #include <vector>
@@ -411,30 +417,54 @@ namespace burstar::micro
             setStateCounters(state, s.states.size());
         }
 
+        // The iteration count BURSTAR_MICRO_ITERATIONS fixes, or 0 to let timing decide.
+        benchmark::IterationCount fixedIterations()
+        {
+            const char *text = std::getenv("BURSTAR_MICRO_ITERATIONS");
+            if (!text || !*text)
+                return 0;
+            char *end = nullptr;
+            const long long count = std::strtoll(text, &end, 10);
+            if (*end != '\0' || count <= 0)
+            {
+                std::fprintf(stderr, "burstar_micro: BURSTAR_MICRO_ITERATIONS: expected a positive integer, "
+                                     "got '%s'\n", text);
+                std::exit(2);
+            }
+            return static_cast<benchmark::IterationCount>(count);
+        }
+
         void registerAll()
         {
+            const benchmark::IterationCount iterations = fixedIterations();
             for (std::size_t index = 0; index < scenarios().size(); ++index)
             {
-                const std::string name = scenarios()[index]->name + "/";
-                benchmark::RegisterBenchmark((name + "FK").c_str(), forwardKinematics, index);
-                benchmark::RegisterBenchmark((name + "StateCheck").c_str(), stateCheck, index);
-                benchmark::RegisterBenchmark((name + "Clearance").c_str(), clearance, index, false);
-                benchmark::RegisterBenchmark((name + "ClearanceBelowDcrit").c_str(), clearance, index, true);
-                benchmark::RegisterBenchmark((name + "MinDistance").c_str(), worldDistance, index, false);
-                benchmark::RegisterBenchmark((name + "LinkProfile").c_str(), worldDistance, index, true);
-                benchmark::RegisterBenchmark((name + "EnclosingRadii").c_str(), enclosingRadii, index);
-                benchmark::RegisterBenchmark((name + "IdealNarrowphase").c_str(), idealNarrowphase, index);
-                benchmark::RegisterBenchmark((name + "EdgeCheck").c_str(), edgeCheck, index);
-                benchmark::RegisterBenchmark((name + "GraphReset").c_str(), graphReset, index);
-                benchmark::RegisterBenchmark((name + "BurMoves").c_str(), burMoves, index, 1);
-                benchmark::RegisterBenchmark((name + "BurMovesLayers5").c_str(), burMoves, index, 5);
-                benchmark::RegisterBenchmark((name + "HalfSpaces").c_str(), halfSpaces, index);
-                benchmark::RegisterBenchmark((name + "BurExpansionCold").c_str(), expansionCold, index, true);
-                benchmark::RegisterBenchmark((name + "LatticeExpansionCold").c_str(), expansionCold, index, false);
-                benchmark::RegisterBenchmark((name + "BurSearch").c_str(), search, index, true)
-                    ->Unit(benchmark::kMillisecond);
-                benchmark::RegisterBenchmark((name + "LatticeSearch").c_str(), search, index, false)
-                    ->Unit(benchmark::kMillisecond);
+                const std::string prefix = scenarios()[index]->name + "/";
+                const auto add = [&](const char *name, auto function, auto... arguments)
+                {
+                    benchmark::internal::Benchmark *b =
+                        benchmark::RegisterBenchmark((prefix + name).c_str(), function, index, arguments...);
+                    if (iterations > 0)
+                        b->Iterations(iterations);
+                    return b;
+                };
+                add("FK", forwardKinematics);
+                add("StateCheck", stateCheck);
+                add("Clearance", clearance, false);
+                add("ClearanceBelowDcrit", clearance, true);
+                add("MinDistance", worldDistance, false);
+                add("LinkProfile", worldDistance, true);
+                add("EnclosingRadii", enclosingRadii);
+                add("IdealNarrowphase", idealNarrowphase);
+                add("EdgeCheck", edgeCheck);
+                add("GraphReset", graphReset);
+                add("BurMoves", burMoves, 1);
+                add("BurMovesLayers5", burMoves, 5);
+                add("HalfSpaces", halfSpaces);
+                add("BurExpansionCold", expansionCold, true);
+                add("LatticeExpansionCold", expansionCold, false);
+                add("BurSearch", search, true)->Unit(benchmark::kMillisecond);
+                add("LatticeSearch", search, false)->Unit(benchmark::kMillisecond);
             }
         }
     }  // namespace
