@@ -13,33 +13,6 @@ namespace burstar
             return std::invalid_argument("burstar: robot model '" + robot + "': " + what);
         }
 
-        /// pose <- pose * Rot(axis, angle). FK runs once per distance query, so the +-z case mixes two columns
-        /// instead of going through a general 3x3 product.
-        void rotateAboutLocalAxis(Eigen::Isometry3d &pose, const Eigen::Vector3d &axis, double angle)
-        {
-            const double c = std::cos(angle);
-            const double s = std::sin(angle);
-            auto linear = pose.linear();
-            if (axis.x() == 0.0 && axis.y() == 0.0)
-            {
-                // Axis +-z, the common case (every joint of the Panda and of the planar arms).
-                const double sz = axis.z() > 0.0 ? s : -s;
-                const Eigen::Vector3d x = linear.col(0);
-                const Eigen::Vector3d y = linear.col(1);
-                linear.col(0) = c * x + sz * y;
-                linear.col(1) = c * y - sz * x;
-                return;
-            }
-            // Rodrigues: Rot = c I + s [a]x + (1 - c) a a^T.
-            const double t = 1.0 - c;
-            const double ax = axis.x(), ay = axis.y(), az = axis.z();
-            Eigen::Matrix3d rotation;
-            rotation << c + t * ax * ax, t * ax * ay - s * az, t * ax * az + s * ay,
-                        t * ay * ax + s * az, c + t * ay * ay, t * ay * az - s * ax,
-                        t * az * ax - s * ay, t * az * ay + s * ax, c + t * az * az;
-            linear = (linear * rotation).eval();
-        }
-
         /// Distance of point p from the line through a with unit direction u.
         inline double distanceToLine(const Eigen::Vector3d &p, const Eigen::Vector3d &a, const Eigen::Vector3d &u)
         {
@@ -158,6 +131,7 @@ namespace burstar
                 selfPairs_.emplace_back(a, b);
             }
         }
+        chain_ = KinematicChain(links_, joints_);
     }
 
     int RobotModel::linkIndex(const std::string &name) const
@@ -174,28 +148,6 @@ namespace burstar
             if (joints_[j].name == name)
                 return static_cast<int>(j);
         return -1;
-    }
-
-    void RobotModel::forwardKinematics(const double *q, Eigen::Isometry3d *poses) const
-    {
-        const std::size_t linkCount = links_.size();
-        for (std::size_t k = 0; k < linkCount; ++k)
-        {
-            const Link &link = links_[k];
-            Eigen::Isometry3d &pose = poses[k];
-            if (link.parent < 0)
-                pose = link.origin;
-            else
-                pose = poses[link.parent] * link.origin;
-            if (link.joint < 0)
-                continue;
-            const Joint &joint = joints_[link.joint];
-            const double position = q[link.joint];
-            if (joint.type == JointType::Prismatic)
-                pose.translation() += pose.linear() * (position * joint.axis);
-            else
-                rotateAboutLocalAxis(pose, joint.axis, position);
-        }
     }
 
     std::vector<Eigen::Isometry3d> RobotModel::forwardKinematics(const std::vector<double> &q) const

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "burstar/robot/kinematic_chain.h"
 #include "burstar/robot/shape.h"
 
 namespace burstar
@@ -62,8 +63,10 @@ namespace burstar
 
         /// World (root-frame) pose of every link at configuration q (dof() values). poses must hold
         /// linkCount() entries; nothing is allocated.
-        void forwardKinematics(const double *q, Eigen::Isometry3d *poses) const;
+        void forwardKinematics(const double *q, Eigen::Isometry3d *poses) const { chain_.forward(q, poses); }
         std::vector<Eigen::Isometry3d> forwardKinematics(const std::vector<double> &q) const;
+        /// The chain behind forwardKinematics, also incrementally (KinematicChain::update).
+        const KinematicChain &kinematics() const { return chain_; }
 
         /// True when joint j's motion moves link k (k lies in the subtree below joint j).
         bool moves(std::size_t joint, std::size_t link) const { return moves_[joint * links_.size() + link]; }
@@ -87,5 +90,6 @@ namespace burstar
         std::vector<Joint> joints_;
         std::vector<char> moves_;
         std::vector<std::pair<int, int>> selfPairs_;
+        KinematicChain chain_;  // made once the links and joints have passed their checks
     };
 }  // namespace burstar
