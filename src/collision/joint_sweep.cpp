@@ -1,0 +1,331 @@
+#include "joint_sweep.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace burstar
+{
+    namespace
+    {
+        constexpr double kInfinity = std::numeric_limits<double>::infinity();
+        // Certificates stop this far short of touching: far above rounding, far below any clearance that
+        // matters.
+        constexpr double kSweepSlack = 1e-9;
+        constexpr double kTwoPi = 6.283185307179586476925286766559;
+    }  // namespace
+
+    JointSweep::JointSweep(const RobotBody &body, const ObstacleSet &obstacles, const WorldPairs &world,
+                           const SelfPairs &self, bool fclOnly)
+      : body_(body), obstacles_(obstacles), world_(world), self_(self),
+        // Sweeps place spheres only; a robot with boxes or cylinders is checked state by state.
+        canSweep_(body.robot().dof(), !fclOnly && body.spheresOnly() ? 1 : 0)
+    {
+    }
+
+    void JointSweep::resize(CollisionScratch &scratch) const
+    {
+        SweepScratch &sweep = scratch.sweep;
+        const std::size_t links = body_.linkCount();
+        const std::size_t dof = body_.robot().dof();
+        body_.resize(sweep.base);
+        if (sweep.baseDistance.size() < links)
+        {
+            sweep.baseDistance.resize(links);
+            sweep.baseDistanceCap.resize(links);
+        }
+        if (sweep.spheres.size() < body_.sphereCount())
+            sweep.spheres.resize(body_.sphereCount());
+        if (sweep.clusters.size() < body_.clusterCount())
+            sweep.clusters.resize(body_.clusterCount());
+        if (sweep.basePairDistance.size() < self_.size())
+        {
+            sweep.basePairDistance.resize(self_.size());
+            sweep.basePairCap.resize(self_.size());
+        }
+        if (sweep.baseReach.size() < links * dof)
+            sweep.baseReach.resize(links * dof);
+        if (sweep.baseUnmovedState.size() < dof)
+            sweep.baseUnmovedState.resize(dof);
+        // Nothing of another world's sweep base can be reused.
+        sweep.base.chain.invalidate();
+    }
+
+    double JointSweep::distance(std::size_t e, const Eigen::Vector3d &bound, const Eigen::Vector3d *clusterCentres,
+                                const Eigen::Vector3d *sphereCentres, double cap, bool world,
+                                const std::size_t *selfJoint, const CollisionScratch &scratch) const
+    {
+        const RobotBody::GeometricLink &entry = body_.link(e);
+        double best = cap;
+        // As in WorldPairs::linkDistance: squared distances against (best + radius)^2, a square root only on
+        // improvement.
+        auto visit = [&](const auto &squaredDistance, std::int32_t) -> bool
+        {
+            const double linkReach = best + entry.boundRadius;
+            if (squaredDistance(bound) >= linkReach * linkReach)
+                return false;
+            for (std::uint32_t c = entry.firstCluster; c < entry.firstCluster + entry.clusterCount; ++c)
+            {
+                const RobotBody::Cluster &cluster = body_.cluster(c);
+                if (entry.clusterCount > 1)
+                {
+                    const double reach = best + cluster.radius;
+                    if (squaredDistance(clusterCentres[c]) >= reach * reach)
+                        continue;
+                }
+                for (std::uint32_t i = cluster.firstSphere; i < cluster.firstSphere + cluster.sphereCount; ++i)
+                {
+                    const double radius = body_.sphere(i).radius;
+                    const double limit = best + radius;
+                    const double squared = squaredDistance(sphereCentres[i]);
+                    if (squared < limit * limit)
+                    {
+                        best = std::max(std::sqrt(squared) - radius, 0.0);
+                        if (best <= 0.0)
+                            return true;
+                    }
+                }
+            }
+            return false;
+        };
+        // The obstacle the clearance queries found nearest to this link first: the bound it gives prunes most
+        // others.
+        if (world && obstacles_.visitKernels(world_.obstaclesOf(e), scratch.nearestObstacle[e], visit))
+            return 0.0;
+        if (!selfJoint)
+            return best;
+
+        // Partners the joint does not move stand still at the sweep base: obstacles made of spheres.
+        const RobotGeometry &base = scratch.sweep.base;
+        const RobotModel &robot = body_.robot();
+        for (std::uint32_t p = self_.partnersBegin(e); p < self_.partnersEnd(e) && best > 0.0; ++p)
+        {
+            const std::uint32_t l = self_.partner(p);
+            if (robot.moves(*selfJoint, static_cast<std::size_t>(body_.link(l).link)))
+                continue;
+            best = self_.sphereDistance(e, bound, clusterCentres, sphereCentres, l, base.boundCentres[l],
+                                        base.clusterCentres.data(), base.sphereCentres.data(), best);
+        }
+        return best;
+    }
+
+    double JointSweep::basePairDistance(std::size_t pair, double cap, CollisionScratch &scratch) const
+    {
+        SweepScratch &sweep = scratch.sweep;
+        double &known = sweep.basePairDistance[pair];
+        double &knownCap = sweep.basePairCap[pair];
+        // As baseDistance: exact below the cap it was computed with, else only known to be at least that.
+        if (known < knownCap || known >= cap)
+            return known;
+        const RobotGeometry &base = sweep.base;
+        const auto a = static_cast<std::size_t>(self_.pair(pair).a);
+        const auto b = static_cast<std::size_t>(self_.pair(pair).b);
+        known = self_.sphereDistance(a, base.boundCentres[a], base.clusterCentres.data(), base.sphereCentres.data(),
+                                     b, base.boundCentres[b], base.clusterCentres.data(), base.sphereCentres.data(),
+                                     cap);
+        knownCap = cap;
+        return known;
+    }
+
+    double JointSweep::baseDistance(std::size_t e, std::size_t joint, double cap, bool self,
+                                    CollisionScratch &scratch) const
+    {
+        SweepScratch &sweep = scratch.sweep;
+        const RobotGeometry &base = sweep.base;
+        // A remembered value serves when it is exact (below the cap it was computed with) or already enough.
+        double &world = sweep.baseDistance[e];
+        double &worldCap = sweep.baseDistanceCap[e];
+        if (!(world < worldCap || world >= cap))
+        {
+            world = distance(e, base.boundCentres[e], base.clusterCentres.data(), base.sphereCentres.data(), cap, true,
+                             nullptr, scratch);
+            worldCap = cap;
+        }
+        double result = world;
+        if (!self)
+            return result;
+        // And the self partners the joint does not move: pair by pair, remembered for every joint's edges.
+        const RobotModel &robot = body_.robot();
+        for (std::uint32_t p = self_.partnersBegin(e); p < self_.partnersEnd(e) && result > 0.0; ++p)
+            if (!robot.moves(joint, static_cast<std::size_t>(body_.link(self_.partner(p)).link)))
+                result = std::min(result, basePairDistance(self_.partnerPair(p), std::min(result, cap), scratch));
+        return result;
+    }
+
+    void JointSweep::takeBase(const double *from, std::size_t joint, CollisionScratch &scratch) const
+    {
+        // The samples are offsets of the moving joint from the base, so any base that differs from `from` in
+        // that joint alone serves: the edges out of one lattice state share one base, certified prefix or not.
+        const KinematicChain &chain = body_.robot().kinematics();
+        SweepScratch &sweep = scratch.sweep;
+        if (chain.differsAtMostIn(sweep.base.chain, from, joint))
+            return;
+        RobotGeometry &base = sweep.base;
+        RobotGeometry &current = scratch.geometry;
+        std::size_t changed = 0;
+        const bool currentPlaced =
+            std::all_of(current.centresReady.begin(), current.centresReady.begin() + long(body_.linkCount()),
+                        [](char ready) { return ready != 0; });
+        if (currentPlaced && chain.differsAtMostIn(current.chain, from, joint))
+            std::swap(current, base);  // the clearance query of the state being expanded placed everything
+        else
+        {
+            changed = body_.updatePoses(from, base);
+            for (std::size_t e = changed; e < body_.linkCount(); ++e)
+            {
+                body_.placeBound(base, e);
+                body_.placeCentres(base, e);
+            }
+        }
+        std::fill(sweep.baseDistance.begin() + long(changed), sweep.baseDistance.end(), -kInfinity);
+        std::fill(sweep.baseDistanceCap.begin() + long(changed), sweep.baseDistanceCap.end(), -kInfinity);
+        std::fill(sweep.baseReach.begin(), sweep.baseReach.end(), -1.0);
+        std::fill(sweep.baseUnmovedState.begin(), sweep.baseUnmovedState.end(), 0);
+        std::fill(sweep.basePairDistance.begin(), sweep.basePairDistance.end(), -kInfinity);
+        std::fill(sweep.basePairCap.begin(), sweep.basePairCap.end(), -kInfinity);
+    }
+
+    bool JointSweep::unmovedTouches(std::size_t joint, bool self, CollisionScratch &scratch) const
+    {
+        // What the joint does not move is where it is at the base, at every sample: links against the world,
+        // and the self pairs whose relative pose the joint does not change. Touching there, every sample does.
+        char &unmoved = scratch.sweep.baseUnmovedState[joint];
+        if (unmoved == 0)
+        {
+            const RobotModel &robot = body_.robot();
+            unmoved = 1;
+            for (std::size_t e = 0; e < body_.linkCount() && unmoved == 1; ++e)
+                if (!robot.moves(joint, static_cast<std::size_t>(body_.link(e).link)) &&
+                    baseDistance(e, joint, 2.0 * kSweepSlack, false, scratch) <= 0.0)
+                    unmoved = 2;
+            for (std::size_t p = 0; p < self_.size() && self && unmoved == 1; ++p)
+            {
+                const auto linkOf = [&](std::int32_t e) { return static_cast<std::size_t>(body_.link(e).link); };
+                const bool movesA = robot.moves(joint, linkOf(self_.pair(p).a));
+                const bool movesB = robot.moves(joint, linkOf(self_.pair(p).b));
+                if (movesA == movesB && basePairDistance(p, 2.0 * kSweepSlack, scratch) <= 0.0)
+                    unmoved = 2;
+            }
+        }
+        return unmoved == 2;
+    }
+
+    std::size_t JointSweep::firstContact(const double *from, std::size_t joint, const double *values,
+                                         std::size_t count, bool self, CollisionScratch &scratch) const
+    {
+        assert(canSweep(joint));
+        takeBase(from, joint, scratch);
+        if (count == 0)
+            return 0;
+
+        SweepScratch &sweep = scratch.sweep;
+        const RobotGeometry &base = sweep.base;
+        const RobotModel &robot = body_.robot();
+        const Joint &moving = robot.joints()[joint];
+        const auto jointLink = static_cast<std::size_t>(moving.link);
+        const Eigen::Vector3d point = base.chain.poses[jointLink].translation();
+        const Eigen::Vector3d direction = base.chain.poses[jointLink].linear() * moving.axis;
+        const bool translate = moving.type == JointType::Prismatic;
+        const double baseValue = base.chain.jointValues[joint];
+        auto offsetOf = [&](double value)
+        {
+            const double offset = value - baseValue;
+            return moving.wraps() ? std::remainder(offset, kTwoPi) : offset;
+        };
+        std::vector<double> &offsets = sweep.offsets;
+        offsets.resize(count);
+        double maxOffset = 0.0, lowest = kInfinity, highest = -kInfinity;
+        for (std::size_t i = 0; i < count; ++i)
+        {
+            offsets[i] = offsetOf(values[i]);
+            maxOffset = std::max(maxOffset, std::abs(offsets[i]));
+            lowest = std::min(lowest, offsets[i]);
+            highest = std::max(highest, offsets[i]);
+        }
+        if (unmovedTouches(joint, self, scratch))
+            return 0;
+
+        // Link by link: the first sample in the given order at which the link touches something. Samples later
+        // than the earliest contact found so far no longer matter.
+        const std::size_t *selfJoint = self ? &joint : nullptr;
+        sweep.turnReady.assign(count, 0);
+        if (sweep.turns.size() < count)
+            sweep.turns.resize(count);
+        std::size_t first = count;
+        for (std::size_t e = body_.firstFrom(jointLink); e < body_.linkCount() && first > 0; ++e)
+        {
+            const RobotBody::GeometricLink &entry = body_.link(e);
+            if (!robot.moves(joint, static_cast<std::size_t>(entry.link)))
+                continue;
+            // How far any of the link's points travels per unit of joint motion.
+            double &reach = sweep.baseReach[e * robot.dof() + joint];
+            if (!(reach >= 0.0))
+            {
+                reach = translate ? 1.0 : 0.0;
+                for (std::uint32_t c = entry.firstCluster; c < entry.firstCluster + entry.clusterCount && !translate;
+                     ++c)
+                    reach = std::max(reach, (base.clusterCentres[c] - point).cross(direction).norm() +
+                                                body_.cluster(c).radius);
+            }
+            const double needed = reach * maxOffset + 2.0 * kSweepSlack;
+            const double atBase = baseDistance(e, joint, needed, self, scratch);
+            if (atBase >= needed)
+                continue;  // free all along the motion
+            // A certificate: the link is free within halfWidth of the offset it was measured at.
+            auto halfWidth = [reach](double distance)
+            { return reach > 0.0 ? (distance - kSweepSlack) / reach : (distance > kSweepSlack ? kInfinity : -1.0); };
+            const double baseHalfWidth = halfWidth(atBase);
+            sweep.certificateAt.clear();
+            sweep.certificateRadius.clear();
+            for (std::size_t i = 0; i < first; ++i)
+            {
+                const double offset = offsets[i];
+                if (std::abs(offset) < baseHalfWidth)
+                    continue;
+                bool certified = false;
+                for (std::size_t k = 0; k < sweep.certificateAt.size() && !certified; ++k)
+                    certified = std::abs(offset - sweep.certificateAt[k]) < sweep.certificateRadius[k];
+                if (certified)
+                    continue;
+
+                // Place the link at this sample: turned (or shifted) about the joint axis from the base.
+                Eigen::Matrix3d &turn = sweep.turns[i];
+                if (!translate && !sweep.turnReady[i])
+                {
+                    // Rodrigues: c I + s [u]x + (1 - c) u u^T.
+                    const double c = std::cos(offset), s = std::sin(offset), t = 1.0 - c;
+                    const double ux = direction.x(), uy = direction.y(), uz = direction.z();
+                    turn << c + t * ux * ux, t * ux * uy - s * uz, t * ux * uz + s * uy,
+                            t * uy * ux + s * uz, c + t * uy * uy, t * uy * uz - s * ux,
+                            t * uz * ux - s * uy, t * uz * uy + s * ux, c + t * uz * uz;
+                    sweep.turnReady[i] = 1;
+                }
+                auto place = [&](const Eigen::Vector3d &p) -> Eigen::Vector3d
+                {
+                    if (translate)
+                        return p + offset * direction;
+                    return point + turn * (p - point);
+                };
+                const Eigen::Vector3d bound = place(base.boundCentres[e]);
+                for (std::uint32_t c = entry.firstCluster; c < entry.firstCluster + entry.clusterCount; ++c)
+                    sweep.clusters[c] = place(base.clusterCentres[c]);
+                for (std::uint32_t k = entry.firstSphere; k < entry.firstSphere + entry.sphereCount; ++k)
+                    sweep.spheres[k] = place(base.sphereCentres[k]);
+
+                // Enough to certify the farthest sample from here, no more: a small cap prunes most pairs.
+                const double cap = reach * std::max(offset - lowest, highest - offset) + 2.0 * kSweepSlack;
+                const double distance = this->distance(e, bound, sweep.clusters.data(), sweep.spheres.data(), cap,
+                                                       true, selfJoint, scratch);
+                if (distance <= 0.0)
+                {
+                    first = i;
+                    break;
+                }
+                sweep.certificateAt.push_back(offset);
+                sweep.certificateRadius.push_back(halfWidth(distance));
+            }
+        }
+        return first;
+    }
+}  // namespace burstar

@@ -1,0 +1,53 @@
+#include "obstacle_set.h"
+
+#include "burstar/collision/fcl_geometry.h"
+
+namespace burstar
+{
+    ObstacleSet::ObstacleSet(const Scene &scene)
+    {
+        for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
+        {
+            const Shape &shape = scene.obstacles[i].shape;
+            Entry entry{shape.type, 0, fclGeometry(shape), shape.pose};
+            const Eigen::Matrix3d worldToLocal = shape.pose.rotation().transpose();
+            const Eigen::Vector3d centre = shape.pose.translation();
+            const auto index = static_cast<std::int32_t>(i);
+            switch (shape.type)
+            {
+                case ShapeType::Box:
+                    entry.index = static_cast<std::int32_t>(boxes_.size());
+                    boxes_.push_back(
+                        {worldToLocal, centre, 0.5 * shape.size, index, worldToLocal == Eigen::Matrix3d::Identity()});
+                    break;
+                case ShapeType::Sphere:
+                    entry.index = static_cast<std::int32_t>(spheres_.size());
+                    spheres_.push_back({centre, shape.size.x(), index});
+                    break;
+                case ShapeType::Cylinder:
+                    entry.index = static_cast<std::int32_t>(cylinders_.size());
+                    cylinders_.push_back({worldToLocal, centre, shape.size.x(), 0.5 * shape.size.y(), index});
+                    break;
+            }
+            entries_.push_back(std::move(entry));
+        }
+    }
+
+    void ObstacleSet::select(std::int32_t o, Selection &selection) const
+    {
+        const Entry &obstacle = entry(o);
+        selection.all.push_back(o);
+        switch (obstacle.type)
+        {
+            case ShapeType::Box:
+                selection.boxes.push_back(obstacle.index);
+                break;
+            case ShapeType::Sphere:
+                selection.spheres.push_back(obstacle.index);
+                break;
+            case ShapeType::Cylinder:
+                selection.cylinders.push_back(obstacle.index);
+                break;
+        }
+    }
+}  // namespace burstar

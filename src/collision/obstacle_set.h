@@ -1,0 +1,188 @@
+#pragma once
+
+// The scene's obstacles laid out for the queries: per kind in flat arrays for the closed-form kernels, and as
+// FCL geometry for the pairs the kernels do not cover.
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "burstar/scene/scene.h"
+#include "distance_kernels.h"
+#include "fcl_pairs.h"
+
+namespace burstar
+{
+    /// Obstacles are indexed o in the scene's order. A new obstacle kind gets its flat array and its cases in
+    /// ballDistance and closestPoint here (and, with a closed form against a point, in visitKernels); an
+    /// obstacle with no closed form at all is met through FCL with its entry's geometry.
+    class ObstacleSet
+    {
+    public:
+        // With the inverse rotation for the point-to-shape kernels.
+        struct Box
+        {
+            Eigen::Matrix3d worldToLocal;
+            Eigen::Vector3d centre;
+            Eigen::Vector3d halfExtents;
+            std::int32_t obstacle;
+            bool axisAligned;  // worldToLocal is the identity
+        };
+        struct Sphere
+        {
+            Eigen::Vector3d centre;
+            double radius;
+            std::int32_t obstacle;
+        };
+        struct Cylinder
+        {
+            Eigen::Matrix3d worldToLocal;
+            Eigen::Vector3d centre;
+            double radius;
+            double halfLength;
+            std::int32_t obstacle;
+        };
+        struct Entry
+        {
+            ShapeType type;
+            std::int32_t index;  // into the array of its kind
+            FclGeometry geometry;
+            Eigen::Isometry3d pose;
+        };
+        /// Some of the obstacles: by kind (indices into the kind's array) for the kernels, and all of them
+        /// (obstacle indices, in order) for FCL.
+        struct Selection
+        {
+            std::vector<std::int32_t> boxes, spheres, cylinders;
+            std::vector<std::int32_t> all;
+        };
+
+        explicit ObstacleSet(const Scene &scene);
+
+        std::size_t size() const { return entries_.size(); }
+        const Entry &entry(std::int32_t o) const { return entries_[static_cast<std::size_t>(o)]; }
+        void select(std::int32_t o, Selection &selection) const;
+
+        /// The distance between the ball and obstacle o, or less: a lower bound (closed form; exact for a
+        /// sphere, a box or a cylinder, 0 or below where they meet).
+        double ballDistance(const Eigen::Vector3d &centre, double radius, std::int32_t o) const;
+        /// The point of obstacle o nearest to point (point itself inside).
+        Eigen::Vector3d closestPoint(const Eigen::Vector3d &point, std::int32_t o) const;
+
+        /// Calls visit(squaredDistance, o) for each obstacle of the selection, guess (an obstacle index, or -1)
+        /// first, until a call returns true; squaredDistance(p) is the closed-form squared distance from point p
+        /// to the obstacle (0 inside). True when a call did.
+        template <class Visit>
+        bool visitKernels(const Selection &selection, std::int32_t guess, Visit &&visit) const
+        {
+            auto visitBox = [&](std::int32_t b)
+            {
+                const Box &box = boxes_[static_cast<std::size_t>(b)];
+                if (box.axisAligned)
+                    return visit([&box](const Eigen::Vector3d &p)
+                                 { return kernels::pointAlignedBoxSquaredDistance(p, box.centre, box.halfExtents); },
+                                 box.obstacle);
+                return visit(
+                    [&box](const Eigen::Vector3d &p)
+                    { return kernels::pointBoxSquaredDistance(p, box.worldToLocal, box.centre, box.halfExtents); },
+                    box.obstacle);
+            };
+            auto visitSphere = [&](std::int32_t s)
+            {
+                const Sphere &sphere = spheres_[static_cast<std::size_t>(s)];
+                return visit([&sphere](const Eigen::Vector3d &p)
+                             { return kernels::pointSphereSquaredDistance(p, sphere.centre, sphere.radius); },
+                             sphere.obstacle);
+            };
+            auto visitCylinder = [&](std::int32_t c)
+            {
+                const Cylinder &cylinder = cylinders_[static_cast<std::size_t>(c)];
+                return visit(
+                    [&cylinder](const Eigen::Vector3d &p)
+                    {
+                        return kernels::pointCylinderSquaredDistance(p, cylinder.worldToLocal, cylinder.centre,
+                                                                     cylinder.radius, cylinder.halfLength);
+                    },
+                    cylinder.obstacle);
+            };
+            if (guess >= 0)
+            {
+                const Entry &obstacle = entry(guess);
+                const bool done = obstacle.type == ShapeType::Box    ? visitBox(obstacle.index) :
+                                  obstacle.type == ShapeType::Sphere ? visitSphere(obstacle.index) :
+                                                                       visitCylinder(obstacle.index);
+                if (done)
+                    return true;
+            }
+            for (const std::int32_t b : selection.boxes)
+                if (boxes_[static_cast<std::size_t>(b)].obstacle != guess && visitBox(b))
+                    return true;
+            for (const std::int32_t s : selection.spheres)
+                if (spheres_[static_cast<std::size_t>(s)].obstacle != guess && visitSphere(s))
+                    return true;
+            for (const std::int32_t c : selection.cylinders)
+                if (cylinders_[static_cast<std::size_t>(c)].obstacle != guess && visitCylinder(c))
+                    return true;
+            return false;
+        }
+
+    private:
+        std::vector<Box> boxes_;
+        std::vector<Sphere> spheres_;
+        std::vector<Cylinder> cylinders_;
+        std::vector<Entry> entries_;
+    };
+
+    inline double ObstacleSet::ballDistance(const Eigen::Vector3d &centre, double radius, std::int32_t o) const
+    {
+        const Entry &obstacle = entry(o);
+        switch (obstacle.type)
+        {
+            case ShapeType::Box:
+            {
+                const Box &box = boxes_[static_cast<std::size_t>(obstacle.index)];
+                return kernels::pointBoxDistance(centre, box.worldToLocal, box.centre, box.halfExtents) - radius;
+            }
+            case ShapeType::Sphere:
+            {
+                const Sphere &sphere = spheres_[static_cast<std::size_t>(obstacle.index)];
+                return (centre - sphere.centre).norm() - sphere.radius - radius;
+            }
+            case ShapeType::Cylinder:
+            {
+                const Cylinder &cylinder = cylinders_[static_cast<std::size_t>(obstacle.index)];
+                return kernels::pointCylinderDistance(centre, cylinder.worldToLocal, cylinder.centre,
+                                                      cylinder.radius, cylinder.halfLength) -
+                       radius;
+            }
+        }
+        return -std::numeric_limits<double>::infinity();
+    }
+
+    inline Eigen::Vector3d ObstacleSet::closestPoint(const Eigen::Vector3d &point, std::int32_t o) const
+    {
+        const Entry &obstacle = entry(o);
+        switch (obstacle.type)
+        {
+            case ShapeType::Box:
+            {
+                const Box &box = boxes_[static_cast<std::size_t>(obstacle.index)];
+                return kernels::closestPointOnBox(point, box.worldToLocal, box.centre, box.halfExtents);
+            }
+            case ShapeType::Sphere:
+            {
+                const Sphere &sphere = spheres_[static_cast<std::size_t>(obstacle.index)];
+                return kernels::closestPointOnSphere(point, sphere.centre, sphere.radius);
+            }
+            case ShapeType::Cylinder:
+            {
+                const Cylinder &cylinder = cylinders_[static_cast<std::size_t>(obstacle.index)];
+                return kernels::closestPointOnCylinder(point, cylinder.worldToLocal, cylinder.centre,
+                                                       cylinder.radius, cylinder.halfLength);
+            }
+        }
+        return point;
+    }
+}  // namespace burstar

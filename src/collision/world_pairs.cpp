@@ -1,0 +1,310 @@
+#include "world_pairs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace burstar
+{
+    namespace
+    {
+        constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    }  // namespace
+
+    struct WorldPairs::Nearest
+    {
+        std::int32_t obstacle{-1};
+        std::int32_t sphere{-1};  // the robot sphere of a closed-form pair; -1 when FCL gave the points
+        Eigen::Vector3d onRobot{Eigen::Vector3d::Zero()};
+        Eigen::Vector3d onWorld{Eigen::Vector3d::Zero()};
+    };
+
+    WorldPairs::WorldPairs(const RobotBody &body, const ObstacleSet &obstacles, const Scene &scene, bool fclOnly,
+                           double gjkTolerance)
+      : body_(body), obstacles_(obstacles), selections_(body.linkCount()), fclOnly_(fclOnly),
+        gjkTolerance_(gjkTolerance)
+    {
+        for (std::size_t e = 0; e < body.linkCount(); ++e)
+        {
+            const RobotBody::GeometricLink &entry = body.link(e);
+            const Link &link = body.robot().links()[static_cast<std::size_t>(entry.link)];
+            for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
+            {
+                if (scene.acm.allowed(link.name, scene.obstacles[i].id))
+                    continue;
+                const auto o = static_cast<std::int32_t>(i);
+                obstacles.select(o, selections_[e]);
+                pairCount_ += link.shapes.size();
+                // FCL's own sphere-box, sphere-cylinder and sphere-sphere are closed form; the rest is GJK.
+                if (obstacles.entry(o).type != ShapeType::Sphere)
+                    gjkPairCount_ += entry.solidCount;
+            }
+        }
+    }
+
+    void WorldPairs::resize(CollisionScratch &scratch) const
+    {
+        if (scratch.nearestObstacle.size() < body_.linkCount())
+            scratch.nearestObstacle.resize(body_.linkCount());
+    }
+
+    bool WorldPairs::linkDistance(const CollisionScratch &scratch, std::size_t e, double cap, double stopBelow,
+                                  double &best, Nearest &nearest) const
+    {
+        const RobotBody::GeometricLink &entry = body_.link(e);
+        const RobotGeometry &geometry = scratch.geometry;
+        const Eigen::Vector3d &boundCentre = geometry.boundCentres[e];
+        const double boundRadius = entry.boundRadius;
+        const std::uint32_t sphereCount = entry.sphereCount;
+
+        // All of the link's spheres against one obstacle, unless the link's bounding sphere shows that none
+        // can beat the best so far. True once the link is settled (contact, or below stopBelow). Comparisons
+        // are on squared distances: d - r < t  <=>  d^2 < (t + r)^2 for t >= 0.
+        auto visit = [&](const auto &squaredDistance, std::int32_t obstacle) -> bool
+        {
+            const double linkReach = std::min(best, cap) + boundRadius;
+            if (squaredDistance(boundCentre) >= linkReach * linkReach)
+                return false;
+            for (std::uint32_t c = entry.firstCluster; c < entry.firstCluster + entry.clusterCount; ++c)
+            {
+                const RobotBody::Cluster &cluster = body_.cluster(c);
+                if (entry.clusterCount > 1)
+                {
+                    const double reach = std::min(best, cap) + cluster.radius;
+                    if (squaredDistance(geometry.clusterCentres[c]) >= reach * reach)
+                        continue;
+                }
+                const std::uint32_t end = cluster.firstSphere + cluster.sphereCount;
+                for (std::uint32_t i = cluster.firstSphere; i < end; ++i)
+                {
+                    const double radius = body_.sphere(i).radius;
+                    const double limit = std::min(best, cap) + radius;
+                    const double squared = squaredDistance(geometry.sphereCentres[i]);
+                    if (squared < limit * limit)
+                    {
+                        best = std::max(std::sqrt(squared) - radius, 0.0);
+                        nearest.obstacle = obstacle;
+                        nearest.sphere = static_cast<std::int32_t>(i);
+                        if (best <= 0.0 || best < stopBelow)
+                            return true;
+                    }
+                }
+            }
+            return false;
+        };
+        // Last time's nearest obstacle first: it usually is the nearest again, and the bound then prunes most
+        // other obstacles.
+        if (sphereCount > 0 && obstacles_.visitKernels(selections_[e], scratch.nearestObstacle[e], visit))
+            return true;
+
+        for (std::uint32_t k = sphereCount; k < sphereCount + entry.solidCount; ++k)
+        {
+            const RobotBody::Part solid = body_.part(geometry, e, k);
+            for (std::int32_t o : selections_[e].all)
+            {
+                if (obstacles_.ballDistance(solid.pose.translation(), solid.boundRadius, o) >= std::min(best, cap))
+                    continue;
+                const ObstacleSet::Entry &obstacle = obstacles_.entry(o);
+                Eigen::Vector3d onRobot, onWorld;
+                const double distance = fclDistance(*solid.geometry, solid.pose, *obstacle.geometry, obstacle.pose,
+                                                    gjkTolerance_, onRobot, onWorld);
+                if (distance < best)
+                {
+                    best = distance;
+                    nearest = {o, -1, onRobot, onWorld};
+                    if (best <= 0.0 || best < stopBelow)
+                        return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    bool WorldPairs::linkDistanceFcl(const CollisionScratch &scratch, std::size_t e, double stopBelow,
+                                     double &best, Nearest &nearest) const
+    {
+        const RobotBody::GeometricLink &entry = body_.link(e);
+        for (std::uint32_t k = 0; k < entry.partCount(); ++k)
+        {
+            const RobotBody::Part robotPart = body_.part(scratch.geometry, e, k);
+            for (std::int32_t o : selections_[e].all)
+            {
+                const ObstacleSet::Entry &obstacle = obstacles_.entry(o);
+                Eigen::Vector3d onRobot, onWorld;
+                const double distance = fclDistance(*robotPart.geometry, robotPart.pose, *obstacle.geometry,
+                                                    obstacle.pose, gjkTolerance_, onRobot, onWorld);
+                if (distance < best)
+                {
+                    best = distance;
+                    nearest = {o, -1, onRobot, onWorld};
+                    if (best <= 0.0 || best < stopBelow)
+                        return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    CollisionWorld::DistanceOutcome WorldPairs::distance(CollisionScratch &scratch,
+                                                         const CollisionWorld::DistanceQuery &query) const
+    {
+        CollisionWorld::DistanceOutcome outcome;
+        const bool profile = query.linkDistance != nullptr;
+        if (profile)
+            for (std::size_t k = 0; k < body_.robot().linkCount(); ++k)
+            {
+                query.linkDistance[k] = kInfinity;
+                if (query.nearestOnRobot)
+                    query.nearestOnRobot[k].setZero();
+                if (query.nearestOnWorld)
+                    query.nearestOnWorld[k].setZero();
+            }
+
+        const std::size_t count = body_.linkCount();
+        if (count == 0)
+            return outcome;
+        // Start with the link that was nearest last time, so that a threshold query stops sooner.
+        const std::size_t start = static_cast<std::size_t>(scratch.nearestLink) < count ?
+                                      static_cast<std::size_t>(scratch.nearestLink) :
+                                      0;
+        std::size_t nearestLink = start;
+        for (std::size_t step = 0; step < count; ++step)
+        {
+            const std::size_t e = (start + step) % count;
+            double best = kInfinity;
+            Nearest nearest;
+            // Without a profile only the overall minimum matters: prune against it, not the link's own best.
+            const bool settled = fclOnly_ ? linkDistanceFcl(scratch, e, query.stopBelow, best, nearest) :
+                                            linkDistance(scratch, e, profile ? kInfinity : outcome.distance,
+                                                         query.stopBelow, best, nearest);
+            if (nearest.obstacle >= 0)
+                scratch.nearestObstacle[e] = nearest.obstacle;
+            if (best < outcome.distance)
+            {
+                outcome.distance = best;
+                nearestLink = e;
+            }
+            const bool stop = outcome.distance < query.stopBelow;
+            if (profile)
+            {
+                const auto link = static_cast<std::size_t>(body_.link(e).link);
+                // A link cut short is not known; 0 is the value no caller can over-trust.
+                query.linkDistance[link] = settled && best > 0.0 ? 0.0 : best;
+                if (nearest.obstacle >= 0 && (query.nearestOnRobot || query.nearestOnWorld))
+                {
+                    if (nearest.sphere >= 0)
+                    {
+                        const auto sphere = static_cast<std::size_t>(nearest.sphere);
+                        const Eigen::Vector3d &centre = scratch.geometry.sphereCentres[sphere];
+                        nearest.onWorld = obstacles_.closestPoint(centre, nearest.obstacle);
+                        nearest.onRobot =
+                            kernels::sphereSurfacePointTowards(centre, body_.sphere(sphere).radius, nearest.onWorld);
+                    }
+                    if (query.nearestOnRobot)
+                        query.nearestOnRobot[link] = nearest.onRobot;
+                    if (query.nearestOnWorld)
+                        query.nearestOnWorld[link] = nearest.onWorld;
+                }
+                if (stop)
+                    for (std::size_t rest = step + 1; rest < count; ++rest)
+                        query.linkDistance[static_cast<std::size_t>(body_.link((start + rest) % count).link)] = 0.0;
+            }
+            if (stop)
+            {
+                outcome.stoppedEarly = true;
+                break;
+            }
+            if (!profile && outcome.distance <= 0.0)
+                break;  // contact: nothing can be nearer
+        }
+        scratch.nearestLink = static_cast<std::int32_t>(nearestLink);
+        return outcome;
+    }
+
+    bool WorldPairs::linkContact(CollisionScratch &scratch, std::size_t e) const
+    {
+        const RobotBody::GeometricLink &entry = body_.link(e);
+        RobotGeometry &geometry = scratch.geometry;
+        if (fclOnly_)
+        {
+            if (!geometry.centresReady[e])
+                body_.placeCentres(geometry, e);
+            for (std::uint32_t k = 0; k < entry.partCount(); ++k)
+            {
+                const RobotBody::Part robotPart = body_.part(geometry, e, k);
+                for (std::int32_t o : selections_[e].all)
+                {
+                    const ObstacleSet::Entry &obstacle = obstacles_.entry(o);
+                    if (fclContact(*robotPart.geometry, robotPart.pose, *obstacle.geometry, obstacle.pose))
+                        return true;
+                }
+            }
+            return false;
+        }
+
+        const Eigen::Vector3d &boundCentre = geometry.boundCentres[e];
+        auto touches = [&](const auto &squaredDistance, std::int32_t obstacle) -> bool
+        {
+            if (squaredDistance(boundCentre) > entry.boundRadius * entry.boundRadius)
+                return false;
+            // Most links are nowhere near an obstacle: their spheres are placed only once one is.
+            if (!geometry.centresReady[e])
+                body_.placeCentres(geometry, e);
+            for (std::uint32_t c = entry.firstCluster; c < entry.firstCluster + entry.clusterCount; ++c)
+            {
+                const RobotBody::Cluster &cluster = body_.cluster(c);
+                if (entry.clusterCount > 1 &&
+                    squaredDistance(geometry.clusterCentres[c]) > cluster.radius * cluster.radius)
+                    continue;
+                for (std::uint32_t i = cluster.firstSphere; i < cluster.firstSphere + cluster.sphereCount; ++i)
+                {
+                    const double radius = body_.sphere(i).radius;
+                    if (squaredDistance(geometry.sphereCentres[i]) <= radius * radius)
+                    {
+                        scratch.nearestObstacle[e] = obstacle;
+                        return true;
+                    }
+                }
+            }
+            return false;
+        };
+        if (entry.sphereCount > 0 && obstacles_.visitKernels(selections_[e], scratch.nearestObstacle[e], touches))
+            return true;
+        for (std::uint32_t k = entry.sphereCount; k < entry.partCount(); ++k)
+        {
+            const RobotBody::Part solid = body_.part(geometry, e, k);
+            for (std::int32_t o : selections_[e].all)
+            {
+                if (obstacles_.ballDistance(solid.pose.translation(), solid.boundRadius, o) > 0.0)
+                    continue;
+                const ObstacleSet::Entry &obstacle = obstacles_.entry(o);
+                if (fclContact(*solid.geometry, solid.pose, *obstacle.geometry, obstacle.pose))
+                {
+                    scratch.nearestObstacle[e] = o;
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    bool WorldPairs::contact(CollisionScratch &scratch) const
+    {
+        const std::size_t count = body_.linkCount();
+        if (count == 0)
+            return false;
+        const std::size_t start = static_cast<std::size_t>(scratch.nearestLink) < count ?
+                                      static_cast<std::size_t>(scratch.nearestLink) :
+                                      0;
+        for (std::size_t step = 0; step < count; ++step)
+        {
+            const std::size_t e = (start + step) % count;
+            if (linkContact(scratch, e))
+            {
+                scratch.nearestLink = static_cast<std::int32_t>(e);
+                return true;
+            }
+        }
+        return false;
+    }
+}  // namespace burstar

@@ -1,0 +1,59 @@
+#pragma once
+
+// Robot against world: which obstacles each geometric link is checked against, and the distance and contact
+// queries over those pairs.
+
+#include <cstdint>
+#include <vector>
+
+#include "burstar/collision/collision_world.h"
+#include "obstacle_set.h"
+#include "robot_body.h"
+
+namespace burstar
+{
+    /// Per geometric link, the obstacles the scene's allowed collision matrix leaves it (all of them, today: a
+    /// broadphase over the obstacles would narrow this selection). Robot spheres against obstacle spheres, boxes
+    /// and cylinders use the closed-form kernels, with the link's and its clusters' bounding spheres pruning
+    /// whole groups; every pair with a robot box or cylinder goes through FCL, pruned by bounding spheres.
+    /// Queries read the geometry the caller placed (CollisionWorld::prepare) and write only the scratch's hints.
+    class WorldPairs
+    {
+    public:
+        /// fclOnly: every pair through FCL, without pruning (the slow reference); gjkTolerance: libccd's.
+        WorldPairs(const RobotBody &body, const ObstacleSet &obstacles, const Scene &scene, bool fclOnly,
+                   double gjkTolerance);
+
+        /// The obstacles geometric link e is checked against.
+        const ObstacleSet::Selection &obstaclesOf(std::size_t e) const { return selections_[e]; }
+        /// Robot-world pairs checked (shape by obstacle), and those among them that FCL computes with GJK.
+        std::size_t pairCount() const { return pairCount_; }
+        std::size_t gjkPairCount() const { return gjkPairCount_; }
+
+        /// Sizes the scratch's hints (grow only).
+        void resize(CollisionScratch &scratch) const;
+
+        CollisionWorld::DistanceOutcome distance(CollisionScratch &scratch,
+                                                 const CollisionWorld::DistanceQuery &query) const;
+        /// Places the sphere centres of the links whose bounding sphere touches something, as it goes.
+        bool contact(CollisionScratch &scratch) const;
+
+    private:
+        struct Nearest;
+
+        // Both return true when they stopped before checking every pair (contact or below stopBelow).
+        bool linkDistance(const CollisionScratch &scratch, std::size_t e, double cap, double stopBelow,
+                          double &best, Nearest &nearest) const;
+        bool linkDistanceFcl(const CollisionScratch &scratch, std::size_t e, double stopBelow, double &best,
+                             Nearest &nearest) const;
+        bool linkContact(CollisionScratch &scratch, std::size_t e) const;
+
+        const RobotBody &body_;
+        const ObstacleSet &obstacles_;
+        std::vector<ObstacleSet::Selection> selections_;  // per geometric link
+        bool fclOnly_;
+        double gjkTolerance_;
+        std::size_t pairCount_{0};
+        std::size_t gjkPairCount_{0};
+    };
+}  // namespace burstar
