@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Instruction counts of the micro-benchmarks (bench/micro/) under callgrind: machine-independent figures for
 # before/after comparisons on a shared machine, where times are noise. Every benchmark runs a fixed number of
-# iterations (BURSTAR_MICRO_ITERATIONS; ITERATIONS below, the *Search benchmarks one search each), and callgrind
-# dumps the instructions of each benchmark function, its set-up included, from entry to exit.
+# iterations (BURSTAR_MICRO_ITERATIONS: ITERATIONS below; each *Search one search), and callgrind counts the
+# instructions of each benchmark function, its set-up included.
 #   scripts/micro_counts.sh [REGEX]      REGEX selects benchmarks as --benchmark_filter does (default: all)
 # Prints one line per benchmark: its name, instructions in all, and per iteration. BUILD_DIR (default build),
-# ITERATIONS (default 2000) and OUT (default results/micro_counts) override.
+# ITERATIONS (default 2000), OUT (default results/micro_counts) and MICRO_BINARY (a burstar_micro built
+# elsewhere, then not rebuilt) override. All benchmarks take about 10 minutes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${BUILD_DIR:-build}
@@ -28,36 +29,33 @@ functions=(
   "edgeCheck(benchmark::State&, unsigned long)" "graphReset(benchmark::State&, unsigned long)"
   "burMoves(benchmark::State&, unsigned long, int)" "halfSpaces(benchmark::State&, unsigned long)"
   "expansionCold(benchmark::State&, unsigned long, bool)" "search(benchmark::State&, unsigned long, bool)")
-dumps=()
+# A dump at the exit of each, and of the scenarios' loading before them. (Callgrind 3.19 honours only the first
+# of several --dump-before, --zero-before or --toggle-collect options, but every --dump-after.)
+dumps=("--dump-after=burstar::micro::scenarios()")
 for f in "${functions[@]}"; do
-  dumps+=("--dump-before=burstar::micro::(anonymous namespace)::$f"
-          "--dump-after=burstar::micro::(anonymous namespace)::$f")
+  dumps+=("--dump-after=burstar::micro::(anonymous namespace)::$f")
 done
 
-run() {  # run NAME ITERATIONS FILTER
-  BURSTAR_MICRO_ITERATIONS=$2 valgrind --tool=callgrind --callgrind-out-file="$out/$1.%p" "${dumps[@]}" \
-    "$binary" --benchmark_filter="$3" --benchmark_format=json >"$out/$1.json" 2>"$out/$1.log"
-}
-# Searches are long: one search each; everything else ITERATIONS iterations.
-run states "$iterations" "-Search"
-run searches 1 "Search"
+BURSTAR_MICRO_ITERATIONS=$iterations valgrind --tool=callgrind --callgrind-out-file="$out/callgrind.%p" \
+  "${dumps[@]}" "$binary" --benchmark_filter="$filter" --benchmark_format=json >"$out/micro.json" \
+  2>"$out/valgrind.log"
 
-python3 - "$out" "$filter" "$iterations" <<'EOF'
-import glob, json, os, re, sys
-out, pattern, iterations = sys.argv[1], re.compile(sys.argv[2]), int(sys.argv[3])
+python3 - "$out" "$iterations" <<'PY'
+import glob, json, re, sys
+out, iterations = sys.argv[1], int(sys.argv[2])
+names = [b["name"].split("/iterations:")[0] for b in json.load(open(f"{out}/micro.json"))["benchmarks"]]
+# The dump at a benchmark function's exit holds what ran since the dump before: the function and Google
+# Benchmark's own work between benchmarks (a few hundred instructions).
+files = sorted(glob.glob(f"{out}/callgrind.*.*"), key=lambda f: int(f.rsplit(".", 1)[1]))
+costs = []
+for f in files:
+    text = open(f).read()
+    if "Trigger: --dump-after=burstar::micro::(anonymous namespace)::" in text:
+        costs.append(int(re.search(r"^totals: (\d+)", text, re.M).group(1)))
+if len(costs) != len(names):
+    sys.exit(f"micro_counts: {len(costs)} dumps for {len(names)} benchmarks")
 print(f"{'benchmark':<40} {'instructions':>15} {'per iteration':>14}")
-for run, count in (("states", iterations), ("searches", 1)):
-    names = [b["name"].split("/iterations:")[0] for b in json.load(open(f"{out}/{run}.json"))["benchmarks"]]
-    # One dump at every benchmark function's entry (the cost before it) and exit (its own cost), in order.
-    files = sorted(glob.glob(f"{out}/{run}.*.*"), key=lambda f: int(f.rsplit(".", 1)[1]))
-    costs = []
-    for f in files:
-        text = open(f).read()
-        if "Trigger: Dump after" in text:
-            costs.append(int(re.search(r"^totals: (\d+)", text, re.M).group(1)))
-    if len(costs) != len(names):
-        sys.exit(f"{run}: {len(costs)} dumps for {len(names)} benchmarks")
-    for name, cost in zip(names, costs):
-        if pattern.search(name):
-            print(f"{name:<40} {cost:>15,} {cost / count:>14,.0f}")
-EOF
+for name, cost in zip(names, costs):
+    count = 1 if "Search" in name else iterations
+    print(f"{name:<40} {cost:>15,} {cost / count:>14,.0f}")
+PY

@@ -17,8 +17,8 @@
 // IdealNarrowphase is the floor a clearance query is compared with: only the FCL distance calls it cannot avoid,
 // one per link (the link's nearest shape-obstacle pair, found beforehand), on precomputed poses.
 //
-// BURSTAR_MICRO_ITERATIONS=N runs every benchmark for exactly N iterations (a *Search iteration is a whole
-// search of kSearchBudget expansions) instead of as long as timing needs: instruction counts under callgrind
+// BURSTAR_MICRO_ITERATIONS=N runs every benchmark for exactly N iterations, and each *Search for one search of
+// kSearchBudget expansions, instead of as long as timing needs: instruction counts under callgrind
 // (scripts/micro_counts.sh) then do not depend on the machine's speed.
 #include <algorithm>
 #include <cstdint>
@@ -440,12 +440,13 @@ namespace burstar::micro
             for (std::size_t index = 0; index < scenarios().size(); ++index)
             {
                 const std::string prefix = scenarios()[index]->name + "/";
-                const auto add = [&](const char *name, auto function, auto... arguments)
+                const auto add = [&](const std::string &name, auto function, auto... arguments)
                 {
                     benchmark::internal::Benchmark *b =
                         benchmark::RegisterBenchmark((prefix + name).c_str(), function, index, arguments...);
+                    const bool search = name.find("Search") != std::string::npos;
                     if (iterations > 0)
-                        b->Iterations(iterations);
+                        b->Iterations(search ? 1 : iterations);
                     return b;
                 };
                 add("FK", forwardKinematics);
