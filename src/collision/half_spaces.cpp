@@ -30,9 +30,11 @@ namespace burstar
 
     double HalfSpaces::linkDistance(RobotGeometry &geometry, std::size_t e, const Eigen::Vector4d *planes) const
     {
-        body_.placeCentres(geometry, e);
-        const RobotBody::GeometricLink &entry = body_.link(e);
-        const std::size_t obstacles = pairs_.obstaclesOf(e).all.size();
+        const RobotBody &body = body_;
+        const WorldPairs &pairs = pairs_;
+        body.placeCentres(geometry, e);
+        const RobotBody::GeometricLink &entry = body.link(e);
+        const std::size_t obstacles = pairs.obstaclesOf(e).all.size();
         const Eigen::Vector4d *plane = planes + first_[e];
         double best = kInfinity;
         const auto bound = [&](const Eigen::Vector3d &c, double radius)
@@ -44,25 +46,28 @@ namespace burstar
             }
         };
         for (std::uint32_t i = entry.firstSphere; i < entry.firstSphere + entry.sphereCount; ++i)
-            bound(geometry.sphereCentres[i], body_.sphere(i).radius);
-        const Eigen::Isometry3d &pose = body_.pose(geometry, e);
+            bound(geometry.sphereCentres[i], body.sphere(i).radius);
+        const Eigen::Isometry3d &pose = body.pose(geometry, e);
         for (std::uint32_t i = entry.firstSolid; i < entry.firstSolid + entry.solidCount; ++i)
-            bound(transformPoint(pose, body_.solid(i).pose.translation()), body_.solid(i).boundRadius);
+            bound(transformPoint(pose, body.solid(i).pose.translation()), body.solid(i).boundRadius);
         return best;
     }
 
     void HalfSpaces::separate(const double *q, RobotGeometry &geometry, Eigen::Vector4d *planes, double *linkBound,
                               double tightWithin) const
     {
-        body_.resize(geometry);
-        body_.updatePoses(q, geometry);
-        std::fill(linkBound, linkBound + body_.robot().linkCount(), kInfinity);
-        for (std::size_t e = 0; e < body_.linkCount(); ++e)
+        const RobotBody &body = body_;
+        const ObstacleSet &obstacles = obstacles_;
+        const WorldPairs &pairs = pairs_;
+        body.resize(geometry);
+        body.updatePoses(q, geometry);
+        std::fill(linkBound, linkBound + body.robot().linkCount(), kInfinity);
+        for (std::size_t e = 0; e < body.linkCount(); ++e)
         {
-            body_.placeCentres(geometry, e);
-            const RobotBody::GeometricLink &entry = body_.link(e);
-            const std::vector<std::int32_t> &against = pairs_.obstaclesOf(e).all;
-            const std::size_t obstacles = against.size();
+            body.placeCentres(geometry, e);
+            const RobotBody::GeometricLink &entry = body.link(e);
+            const std::vector<std::int32_t> &against = pairs.obstaclesOf(e).all;
+            const std::size_t count = against.size();
             Eigen::Vector4d *first = planes + first_[e];
             // The obstacle's point O nearest to c; the obstacle, convex, lies behind the plane through O normal
             // to c - O (the projection property of convex sets). A centre on or inside the obstacle (a solid's
@@ -71,7 +76,7 @@ namespace burstar
             // < 1e-9 m across an obstacle of 10 m, below the 1e-8 m taken off every bound.
             const auto plane = [&](const Eigen::Vector3d &c, std::int32_t o, double &distance) -> Eigen::Vector4d
             {
-                const Eigen::Vector3d onObstacle = obstacles_.closestPoint(c, o);
+                const Eigen::Vector3d onObstacle = obstacles.closestPoint(c, o);
                 const Eigen::Vector3d away = c - onObstacle;
                 distance = away.norm();
                 if (!(distance > kPlaneMinimumDistance) || !std::isfinite(distance))
@@ -79,16 +84,16 @@ namespace burstar
                 const Eigen::Vector3d n = away / distance;
                 return Eigen::Vector4d(n.x(), n.y(), n.z(), n.dot(onObstacle));
             };
-            const Eigen::Isometry3d &pose = body_.pose(geometry, e);
+            const Eigen::Isometry3d &pose = body.pose(geometry, e);
             const std::uint32_t parts = entry.partCount();
             const auto centre = [&](std::uint32_t k) -> Eigen::Vector3d
             {
                 if (k < entry.sphereCount)
                     return geometry.sphereCentres[entry.firstSphere + k];
-                return transformPoint(pose, body_.solid(entry.firstSolid + (k - entry.sphereCount)).pose.translation());
+                return transformPoint(pose, body.solid(entry.firstSolid + (k - entry.sphereCount)).pose.translation());
             };
-            body_.placeBound(geometry, e);
-            for (std::size_t slot = 0; slot < obstacles; ++slot)
+            body.placeBound(geometry, e);
+            for (std::size_t slot = 0; slot < count; ++slot)
             {
                 const std::int32_t o = against[slot];
                 // Far from the link's bounding sphere, one plane for the whole link: any plane with the obstacle
@@ -101,13 +106,13 @@ namespace burstar
                     if (distance - entry.boundRadius > tightWithin && shared[3] < kInfinity)
                     {
                         for (std::uint32_t k = 0; k < parts; ++k)
-                            first[std::size_t(k) * obstacles + slot] = shared;
+                            first[std::size_t(k) * count + slot] = shared;
                         continue;
                     }
                 }
                 double distance = 0.0;
                 for (std::uint32_t k = 0; k < parts; ++k)
-                    first[std::size_t(k) * obstacles + slot] = plane(centre(k), o, distance);
+                    first[std::size_t(k) * count + slot] = plane(centre(k), o, distance);
             }
             linkBound[static_cast<std::size_t>(entry.link)] = linkDistance(geometry, e, planes);
         }
@@ -116,12 +121,13 @@ namespace burstar
     double HalfSpaces::distance(const double *q, const Eigen::Vector4d *planes, RobotGeometry &geometry,
                                 double *linkBound) const
     {
-        body_.resize(geometry);
-        const std::size_t changed = body_.updatePoses(q, geometry);
+        const RobotBody &body = body_;
+        body.resize(geometry);
+        const std::size_t changed = body.updatePoses(q, geometry);
         double best = kInfinity;
-        for (std::size_t e = 0; e < body_.linkCount(); ++e)
+        for (std::size_t e = 0; e < body.linkCount(); ++e)
         {
-            double &bound = linkBound[static_cast<std::size_t>(body_.link(e).link)];
+            double &bound = linkBound[static_cast<std::size_t>(body.link(e).link)];
             if (e >= changed)
                 bound = linkDistance(geometry, e, planes);
             best = std::min(best, bound);

@@ -56,18 +56,22 @@ namespace burstar
                                 const Eigen::Vector3d *sphereCentres, double cap, bool world,
                                 const std::size_t *selfJoint, const CollisionScratch &scratch) const
     {
-        const RobotBody::GeometricLink &entry = body_.link(e);
+        const RobotBody &body = body_;
+        const ObstacleSet &obstacles = obstacles_;
+        const WorldPairs &worldPairs = world_;
+        const SelfPairs &selfPairs = self_;
+        const RobotBody::GeometricLink &entry = body.link(e);
         double best = cap;
         // As in WorldPairs::linkDistance: squared distances against (best + radius)^2, a square root only on
         // improvement.
-        auto visit = [&](const auto &squaredDistance, std::int32_t) -> bool
+        auto visit = [&](const auto &squaredDistance, std::int32_t) BURSTAR_ALWAYS_INLINE -> bool
         {
             const double linkReach = best + entry.boundRadius;
             if (squaredDistance(bound) >= linkReach * linkReach)
                 return false;
             for (std::uint32_t c = entry.firstCluster; c < entry.firstCluster + entry.clusterCount; ++c)
             {
-                const RobotBody::Cluster &cluster = body_.cluster(c);
+                const RobotBody::Cluster &cluster = body.cluster(c);
                 if (entry.clusterCount > 1)
                 {
                     const double reach = best + cluster.radius;
@@ -76,7 +80,7 @@ namespace burstar
                 }
                 for (std::uint32_t i = cluster.firstSphere; i < cluster.firstSphere + cluster.sphereCount; ++i)
                 {
-                    const double radius = body_.sphere(i).radius;
+                    const double radius = body.sphere(i).radius;
                     const double limit = best + radius;
                     const double squared = squaredDistance(sphereCentres[i]);
                     if (squared < limit * limit)
@@ -91,21 +95,21 @@ namespace burstar
         };
         // The obstacle the clearance queries found nearest to this link first: the bound it gives prunes most
         // others.
-        if (world && obstacles_.visitKernels(world_.obstaclesOf(e), scratch.nearestObstacle[e], visit))
+        if (world && obstacles.visitKernels(worldPairs.obstaclesOf(e), scratch.nearestObstacle[e], visit))
             return 0.0;
         if (!selfJoint)
             return best;
 
         // Partners the joint does not move stand still at the sweep base: obstacles made of spheres.
         const RobotGeometry &base = scratch.sweep.base;
-        const RobotModel &robot = body_.robot();
-        for (std::uint32_t p = self_.partnersBegin(e); p < self_.partnersEnd(e) && best > 0.0; ++p)
+        const RobotModel &robot = body.robot();
+        for (std::uint32_t p = selfPairs.partnersBegin(e); p < selfPairs.partnersEnd(e) && best > 0.0; ++p)
         {
-            const std::uint32_t l = self_.partner(p);
-            if (robot.moves(*selfJoint, static_cast<std::size_t>(body_.link(l).link)))
+            const std::uint32_t l = selfPairs.partner(p);
+            if (robot.moves(*selfJoint, static_cast<std::size_t>(body.link(l).link)))
                 continue;
-            best = self_.sphereDistance(e, bound, clusterCentres, sphereCentres, l, base.boundCentres[l],
-                                        base.clusterCentres.data(), base.sphereCentres.data(), best);
+            best = selfPairs.sphereDistance(e, bound, clusterCentres, sphereCentres, l, base.boundCentres[l],
+                                            base.clusterCentres.data(), base.sphereCentres.data(), best);
         }
         return best;
     }
@@ -214,6 +218,7 @@ namespace burstar
     std::size_t JointSweep::firstContact(const double *from, std::size_t joint, const double *values,
                                          std::size_t count, bool self, CollisionScratch &scratch) const
     {
+        const RobotBody &body = body_;
         assert(canSweep(joint));
         takeBase(from, joint, scratch);
         if (count == 0)
@@ -221,7 +226,7 @@ namespace burstar
 
         SweepScratch &sweep = scratch.sweep;
         const RobotGeometry &base = sweep.base;
-        const RobotModel &robot = body_.robot();
+        const RobotModel &robot = body.robot();
         const Joint &moving = robot.joints()[joint];
         const auto jointLink = static_cast<std::size_t>(moving.link);
         const Eigen::Vector3d point = base.chain.poses[jointLink].translation();
@@ -253,9 +258,9 @@ namespace burstar
         if (sweep.turns.size() < count)
             sweep.turns.resize(count);
         std::size_t first = count;
-        for (std::size_t e = body_.firstFrom(jointLink); e < body_.linkCount() && first > 0; ++e)
+        for (std::size_t e = body.firstFrom(jointLink); e < body.linkCount() && first > 0; ++e)
         {
-            const RobotBody::GeometricLink &entry = body_.link(e);
+            const RobotBody::GeometricLink &entry = body.link(e);
             if (!robot.moves(joint, static_cast<std::size_t>(entry.link)))
                 continue;
             // How far any of the link's points travels per unit of joint motion.
@@ -266,7 +271,7 @@ namespace burstar
                 for (std::uint32_t c = entry.firstCluster; c < entry.firstCluster + entry.clusterCount && !translate;
                      ++c)
                     reach = std::max(reach, (base.clusterCentres[c] - point).cross(direction).norm() +
-                                                body_.cluster(c).radius);
+                                                body.cluster(c).radius);
             }
             const double needed = reach * maxOffset + 2.0 * kSweepSlack;
             const double atBase = baseDistance(e, joint, needed, self, scratch);

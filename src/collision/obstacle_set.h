@@ -13,6 +13,10 @@
 #include "distance_kernels.h"
 #include "fcl_pairs.h"
 
+// For the visitor lambdas of the per-sphere loops: inlined, a closed-form kernel costs a few instructions per
+// (sphere, obstacle); GCC's heuristics alone leave some of them out of line once a caller grows.
+#define BURSTAR_ALWAYS_INLINE __attribute__((always_inline))
+
 namespace burstar
 {
     /// Obstacles are indexed o in the scene's order. A new obstacle kind gets its flat array and its cases in
@@ -73,11 +77,11 @@ namespace burstar
 
         /// Calls visit(squaredDistance, o) for each obstacle of the selection, guess (an obstacle index, or -1)
         /// first, until a call returns true; squaredDistance(p) is the closed-form squared distance from point p
-        /// to the obstacle (0 inside). True when a call did.
+        /// to the obstacle (0 inside). True when a call did. Give visit BURSTAR_ALWAYS_INLINE.
         template <class Visit>
         bool visitKernels(const Selection &selection, std::int32_t guess, Visit &&visit) const
         {
-            auto visitBox = [&](std::int32_t b)
+            auto visitBox = [&](std::int32_t b) BURSTAR_ALWAYS_INLINE
             {
                 const Box &box = boxes_[static_cast<std::size_t>(b)];
                 if (box.axisAligned)
@@ -89,14 +93,14 @@ namespace burstar
                     { return kernels::pointBoxSquaredDistance(p, box.worldToLocal, box.centre, box.halfExtents); },
                     box.obstacle);
             };
-            auto visitSphere = [&](std::int32_t s)
+            auto visitSphere = [&](std::int32_t s) BURSTAR_ALWAYS_INLINE
             {
                 const Sphere &sphere = spheres_[static_cast<std::size_t>(s)];
                 return visit([&sphere](const Eigen::Vector3d &p)
                              { return kernels::pointSphereSquaredDistance(p, sphere.centre, sphere.radius); },
                              sphere.obstacle);
             };
-            auto visitCylinder = [&](std::int32_t c)
+            auto visitCylinder = [&](std::int32_t c) BURSTAR_ALWAYS_INLINE
             {
                 const Cylinder &cylinder = cylinders_[static_cast<std::size_t>(c)];
                 return visit(

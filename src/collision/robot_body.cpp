@@ -145,6 +145,17 @@ namespace burstar
         }
     }
 
+    void RobotBody::placeCentres(RobotGeometry &geometry, std::size_t e) const
+    {
+        const GeometricLink &link = links_[e];
+        const Eigen::Isometry3d &linkPose = pose(geometry, e);
+        for (std::uint32_t c = link.firstCluster; c < link.firstCluster + link.clusterCount; ++c)
+            geometry.clusterCentres[c] = transformPoint(linkPose, clusters_[c].centre);
+        for (std::uint32_t i = link.firstSphere; i < link.firstSphere + link.sphereCount; ++i)
+            geometry.sphereCentres[i] = transformPoint(linkPose, spheres_[i].centre);
+        geometry.centresReady[e] = 1;
+    }
+
     void RobotBody::resize(RobotGeometry &geometry) const
     {
         if (geometry.chain.poses.size() < robot_->linkCount())

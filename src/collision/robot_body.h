@@ -100,17 +100,9 @@ namespace burstar
         {
             geometry.boundCentres[e] = transformPoint(pose(geometry, e), links_[e].boundCentre);
         }
-        /// The link's cluster and sphere centres, marked ready.
-        void placeCentres(RobotGeometry &geometry, std::size_t e) const
-        {
-            const GeometricLink &link = links_[e];
-            const Eigen::Isometry3d &linkPose = pose(geometry, e);
-            for (std::uint32_t c = link.firstCluster; c < link.firstCluster + link.clusterCount; ++c)
-                geometry.clusterCentres[c] = transformPoint(linkPose, clusters_[c].centre);
-            for (std::uint32_t i = link.firstSphere; i < link.firstSphere + link.sphereCount; ++i)
-                geometry.sphereCentres[i] = transformPoint(linkPose, spheres_[i].centre);
-            geometry.centresReady[e] = 1;
-        }
+        /// The link's cluster and sphere centres, marked ready. Out of line: the contact checks that place centres
+        /// only when a link comes near something keep their loops tight.
+        void placeCentres(RobotGeometry &geometry, std::size_t e) const;
         const Eigen::Isometry3d &pose(const RobotGeometry &geometry, std::size_t e) const
         {
             return geometry.chain.poses[static_cast<std::size_t>(links_[e].link)];

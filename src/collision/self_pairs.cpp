@@ -47,9 +47,10 @@ namespace burstar
 
     double SelfPairs::pairDistance(const RobotGeometry &geometry, const Pair &pair, double threshold) const
     {
+        const RobotBody &body = body_;
         const auto ea = static_cast<std::size_t>(pair.a), eb = static_cast<std::size_t>(pair.b);
-        const RobotBody::GeometricLink &a = body_.link(ea);
-        const RobotBody::GeometricLink &b = body_.link(eb);
+        const RobotBody::GeometricLink &a = body.link(ea);
+        const RobotBody::GeometricLink &b = body.link(eb);
         // Only values below the threshold matter to the caller, so they are the starting bound.
         double best = threshold;
         std::uint32_t closedFormA = 0;  // parts of a handled in closed form against all spheres of b
@@ -59,8 +60,8 @@ namespace burstar
             for (std::uint32_t ca = a.firstCluster; ca < a.firstCluster + a.clusterCount; ++ca)
                 for (std::uint32_t cb = b.firstCluster; cb < b.firstCluster + b.clusterCount; ++cb)
                 {
-                    const RobotBody::Cluster &clusterA = body_.cluster(ca);
-                    const RobotBody::Cluster &clusterB = body_.cluster(cb);
+                    const RobotBody::Cluster &clusterA = body.cluster(ca);
+                    const RobotBody::Cluster &clusterB = body.cluster(cb);
                     const double reach = best + clusterA.radius + clusterB.radius;
                     if ((geometry.clusterCentres[ca] - geometry.clusterCentres[cb]).squaredNorm() >= reach * reach)
                         continue;
@@ -68,9 +69,10 @@ namespace burstar
                         for (std::uint32_t j = clusterB.firstSphere; j < clusterB.firstSphere + clusterB.sphereCount;
                              ++j)
                         {
-                            const double radii = body_.sphere(i).radius + body_.sphere(j).radius;
+                            const double radii = body.sphere(i).radius + body.sphere(j).radius;
                             const double limit = best + radii;
-                            const double squared = (geometry.sphereCentres[i] - geometry.sphereCentres[j]).squaredNorm();
+                            const double squared =
+                                (geometry.sphereCentres[i] - geometry.sphereCentres[j]).squaredNorm();
                             if (squared < limit * limit)
                             {
                                 best = std::sqrt(squared) - radii;
@@ -88,10 +90,10 @@ namespace burstar
             const std::uint32_t firstB = k < closedFormA ? b.sphereCount : 0;
             if (firstB >= partsB)
                 continue;
-            const RobotBody::Part partA = body_.part(geometry, ea, k);
+            const RobotBody::Part partA = body.part(geometry, ea, k);
             for (std::uint32_t l = firstB; l < partsB; ++l)
             {
-                const RobotBody::Part partB = body_.part(geometry, eb, l);
+                const RobotBody::Part partB = body.part(geometry, eb, l);
                 if (!fclOnly_ && (partA.pose.translation() - partB.pose.translation()).norm() - partA.boundRadius -
                                          partB.boundRadius >=
                                      best)
@@ -145,12 +147,13 @@ namespace burstar
 
     bool SelfPairs::pairContact(RobotGeometry &geometry, const Pair &pair) const
     {
+        const RobotBody &body = body_;
         const auto ea = static_cast<std::size_t>(pair.a), eb = static_cast<std::size_t>(pair.b);
-        const RobotBody::GeometricLink &a = body_.link(ea);
-        const RobotBody::GeometricLink &b = body_.link(eb);
+        const RobotBody::GeometricLink &a = body.link(ea);
+        const RobotBody::GeometricLink &b = body.link(eb);
         for (const std::size_t e : {ea, eb})
             if (!geometry.centresReady[e])
-                body_.placeCentres(geometry, e);
+                body.placeCentres(geometry, e);
         std::uint32_t closedFormA = 0;
         if (!fclOnly_)
         {
@@ -158,8 +161,8 @@ namespace burstar
             for (std::uint32_t ca = a.firstCluster; ca < a.firstCluster + a.clusterCount; ++ca)
                 for (std::uint32_t cb = b.firstCluster; cb < b.firstCluster + b.clusterCount; ++cb)
                 {
-                    const RobotBody::Cluster &clusterA = body_.cluster(ca);
-                    const RobotBody::Cluster &clusterB = body_.cluster(cb);
+                    const RobotBody::Cluster &clusterA = body.cluster(ca);
+                    const RobotBody::Cluster &clusterB = body.cluster(cb);
                     const double reach = clusterA.radius + clusterB.radius;
                     if ((geometry.clusterCentres[ca] - geometry.clusterCentres[cb]).squaredNorm() > reach * reach)
                         continue;
@@ -167,7 +170,7 @@ namespace burstar
                         for (std::uint32_t j = clusterB.firstSphere; j < clusterB.firstSphere + clusterB.sphereCount;
                              ++j)
                         {
-                            const double radii = body_.sphere(i).radius + body_.sphere(j).radius;
+                            const double radii = body.sphere(i).radius + body.sphere(j).radius;
                             if ((geometry.sphereCentres[i] - geometry.sphereCentres[j]).squaredNorm() <= radii * radii)
                                 return true;
                         }
@@ -180,10 +183,10 @@ namespace burstar
             const std::uint32_t firstB = k < closedFormA ? b.sphereCount : 0;
             if (firstB >= partsB)
                 continue;
-            const RobotBody::Part partA = body_.part(geometry, ea, k);
+            const RobotBody::Part partA = body.part(geometry, ea, k);
             for (std::uint32_t l = firstB; l < partsB; ++l)
             {
-                const RobotBody::Part partB = body_.part(geometry, eb, l);
+                const RobotBody::Part partB = body.part(geometry, eb, l);
                 if (!fclOnly_ && (partA.pose.translation() - partB.pose.translation()).norm() >
                                      partA.boundRadius + partB.boundRadius)
                     continue;
@@ -216,23 +219,24 @@ namespace burstar
                                      const Eigen::Vector3d *clustersB, const Eigen::Vector3d *spheresB,
                                      double best) const
     {
-        const RobotBody::GeometricLink &entryA = body_.link(a);
-        const RobotBody::GeometricLink &entryB = body_.link(b);
+        const RobotBody &body = body_;
+        const RobotBody::GeometricLink &entryA = body.link(a);
+        const RobotBody::GeometricLink &entryB = body.link(b);
         const double pairReach = best + entryA.boundRadius + entryB.boundRadius;
         if ((boundA - boundB).squaredNorm() >= pairReach * pairReach)
             return best;
         for (std::uint32_t ca = entryA.firstCluster; ca < entryA.firstCluster + entryA.clusterCount; ++ca)
             for (std::uint32_t cb = entryB.firstCluster; cb < entryB.firstCluster + entryB.clusterCount; ++cb)
             {
-                const RobotBody::Cluster &clusterA = body_.cluster(ca);
-                const RobotBody::Cluster &clusterB = body_.cluster(cb);
+                const RobotBody::Cluster &clusterA = body.cluster(ca);
+                const RobotBody::Cluster &clusterB = body.cluster(cb);
                 const double reach = best + clusterA.radius + clusterB.radius;
                 if ((clustersA[ca] - clustersB[cb]).squaredNorm() >= reach * reach)
                     continue;
                 for (std::uint32_t i = clusterA.firstSphere; i < clusterA.firstSphere + clusterA.sphereCount; ++i)
                     for (std::uint32_t k = clusterB.firstSphere; k < clusterB.firstSphere + clusterB.sphereCount; ++k)
                     {
-                        const double radii = body_.sphere(i).radius + body_.sphere(k).radius;
+                        const double radii = body.sphere(i).radius + body.sphere(k).radius;
                         const double limit = best + radii;
                         const double squared = (spheresA[i] - spheresB[k]).squaredNorm();
                         if (squared < limit * limit)

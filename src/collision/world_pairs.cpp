@@ -51,7 +51,9 @@ namespace burstar
     bool WorldPairs::linkDistance(const CollisionScratch &scratch, std::size_t e, double cap, double stopBelow,
                                   double &best, Nearest &nearest) const
     {
-        const RobotBody::GeometricLink &entry = body_.link(e);
+        const RobotBody &body = body_;
+        const ObstacleSet &obstacles = obstacles_;
+        const RobotBody::GeometricLink &entry = body.link(e);
         const RobotGeometry &geometry = scratch.geometry;
         const Eigen::Vector3d &boundCentre = geometry.boundCentres[e];
         const double boundRadius = entry.boundRadius;
@@ -60,14 +62,14 @@ namespace burstar
         // All of the link's spheres against one obstacle, unless the link's bounding sphere shows that none
         // can beat the best so far. True once the link is settled (contact, or below stopBelow). Comparisons
         // are on squared distances: d - r < t  <=>  d^2 < (t + r)^2 for t >= 0.
-        auto visit = [&](const auto &squaredDistance, std::int32_t obstacle) -> bool
+        auto visit = [&](const auto &squaredDistance, std::int32_t obstacle) BURSTAR_ALWAYS_INLINE -> bool
         {
             const double linkReach = std::min(best, cap) + boundRadius;
             if (squaredDistance(boundCentre) >= linkReach * linkReach)
                 return false;
             for (std::uint32_t c = entry.firstCluster; c < entry.firstCluster + entry.clusterCount; ++c)
             {
-                const RobotBody::Cluster &cluster = body_.cluster(c);
+                const RobotBody::Cluster &cluster = body.cluster(c);
                 if (entry.clusterCount > 1)
                 {
                     const double reach = std::min(best, cap) + cluster.radius;
@@ -77,7 +79,7 @@ namespace burstar
                 const std::uint32_t end = cluster.firstSphere + cluster.sphereCount;
                 for (std::uint32_t i = cluster.firstSphere; i < end; ++i)
                 {
-                    const double radius = body_.sphere(i).radius;
+                    const double radius = body.sphere(i).radius;
                     const double limit = std::min(best, cap) + radius;
                     const double squared = squaredDistance(geometry.sphereCentres[i]);
                     if (squared < limit * limit)
@@ -94,17 +96,17 @@ namespace burstar
         };
         // Last time's nearest obstacle first: it usually is the nearest again, and the bound then prunes most
         // other obstacles.
-        if (sphereCount > 0 && obstacles_.visitKernels(selections_[e], scratch.nearestObstacle[e], visit))
+        if (sphereCount > 0 && obstacles.visitKernels(selections_[e], scratch.nearestObstacle[e], visit))
             return true;
 
         for (std::uint32_t k = sphereCount; k < sphereCount + entry.solidCount; ++k)
         {
-            const RobotBody::Part solid = body_.part(geometry, e, k);
+            const RobotBody::Part solid = body.part(geometry, e, k);
             for (std::int32_t o : selections_[e].all)
             {
-                if (obstacles_.ballDistance(solid.pose.translation(), solid.boundRadius, o) >= std::min(best, cap))
+                if (obstacles.ballDistance(solid.pose.translation(), solid.boundRadius, o) >= std::min(best, cap))
                     continue;
-                const ObstacleSet::Entry &obstacle = obstacles_.entry(o);
+                const ObstacleSet::Entry &obstacle = obstacles.entry(o);
                 Eigen::Vector3d onRobot, onWorld;
                 const double distance = fclDistance(*solid.geometry, solid.pose, *obstacle.geometry, obstacle.pose,
                                                     gjkTolerance_, onRobot, onWorld);
@@ -148,10 +150,12 @@ namespace burstar
     CollisionWorld::DistanceOutcome WorldPairs::distance(CollisionScratch &scratch,
                                                          const CollisionWorld::DistanceQuery &query) const
     {
+        const RobotBody &body = body_;
+        const ObstacleSet &obstacles = obstacles_;
         CollisionWorld::DistanceOutcome outcome;
         const bool profile = query.linkDistance != nullptr;
         if (profile)
-            for (std::size_t k = 0; k < body_.robot().linkCount(); ++k)
+            for (std::size_t k = 0; k < body.robot().linkCount(); ++k)
             {
                 query.linkDistance[k] = kInfinity;
                 if (query.nearestOnRobot)
@@ -160,7 +164,7 @@ namespace burstar
                     query.nearestOnWorld[k].setZero();
             }
 
-        const std::size_t count = body_.linkCount();
+        const std::size_t count = body.linkCount();
         if (count == 0)
             return outcome;
         // Start with the link that was nearest last time, so that a threshold query stops sooner.
@@ -187,7 +191,7 @@ namespace burstar
             const bool stop = outcome.distance < query.stopBelow;
             if (profile)
             {
-                const auto link = static_cast<std::size_t>(body_.link(e).link);
+                const auto link = static_cast<std::size_t>(body.link(e).link);
                 // A link cut short is not known; 0 is the value no caller can over-trust.
                 query.linkDistance[link] = settled && best > 0.0 ? 0.0 : best;
                 if (nearest.obstacle >= 0 && (query.nearestOnRobot || query.nearestOnWorld))
@@ -196,9 +200,9 @@ namespace burstar
                     {
                         const auto sphere = static_cast<std::size_t>(nearest.sphere);
                         const Eigen::Vector3d &centre = scratch.geometry.sphereCentres[sphere];
-                        nearest.onWorld = obstacles_.closestPoint(centre, nearest.obstacle);
+                        nearest.onWorld = obstacles.closestPoint(centre, nearest.obstacle);
                         nearest.onRobot =
-                            kernels::sphereSurfacePointTowards(centre, body_.sphere(sphere).radius, nearest.onWorld);
+                            kernels::sphereSurfacePointTowards(centre, body.sphere(sphere).radius, nearest.onWorld);
                     }
                     if (query.nearestOnRobot)
                         query.nearestOnRobot[link] = nearest.onRobot;
@@ -207,7 +211,7 @@ namespace burstar
                 }
                 if (stop)
                     for (std::size_t rest = step + 1; rest < count; ++rest)
-                        query.linkDistance[static_cast<std::size_t>(body_.link((start + rest) % count).link)] = 0.0;
+                        query.linkDistance[static_cast<std::size_t>(body.link((start + rest) % count).link)] = 0.0;
             }
             if (stop)
             {
@@ -223,18 +227,20 @@ namespace burstar
 
     bool WorldPairs::linkContact(CollisionScratch &scratch, std::size_t e) const
     {
-        const RobotBody::GeometricLink &entry = body_.link(e);
+        const RobotBody &body = body_;
+        const ObstacleSet &obstacles = obstacles_;
+        const RobotBody::GeometricLink &entry = body.link(e);
         RobotGeometry &geometry = scratch.geometry;
         if (fclOnly_)
         {
             if (!geometry.centresReady[e])
-                body_.placeCentres(geometry, e);
+                body.placeCentres(geometry, e);
             for (std::uint32_t k = 0; k < entry.partCount(); ++k)
             {
-                const RobotBody::Part robotPart = body_.part(geometry, e, k);
+                const RobotBody::Part robotPart = body.part(geometry, e, k);
                 for (std::int32_t o : selections_[e].all)
                 {
-                    const ObstacleSet::Entry &obstacle = obstacles_.entry(o);
+                    const ObstacleSet::Entry &obstacle = obstacles.entry(o);
                     if (fclContact(*robotPart.geometry, robotPart.pose, *obstacle.geometry, obstacle.pose))
                         return true;
                 }
@@ -243,22 +249,22 @@ namespace burstar
         }
 
         const Eigen::Vector3d &boundCentre = geometry.boundCentres[e];
-        auto touches = [&](const auto &squaredDistance, std::int32_t obstacle) -> bool
+        auto touches = [&](const auto &squaredDistance, std::int32_t obstacle) BURSTAR_ALWAYS_INLINE -> bool
         {
             if (squaredDistance(boundCentre) > entry.boundRadius * entry.boundRadius)
                 return false;
             // Most links are nowhere near an obstacle: their spheres are placed only once one is.
             if (!geometry.centresReady[e])
-                body_.placeCentres(geometry, e);
+                body.placeCentres(geometry, e);
             for (std::uint32_t c = entry.firstCluster; c < entry.firstCluster + entry.clusterCount; ++c)
             {
-                const RobotBody::Cluster &cluster = body_.cluster(c);
+                const RobotBody::Cluster &cluster = body.cluster(c);
                 if (entry.clusterCount > 1 &&
                     squaredDistance(geometry.clusterCentres[c]) > cluster.radius * cluster.radius)
                     continue;
                 for (std::uint32_t i = cluster.firstSphere; i < cluster.firstSphere + cluster.sphereCount; ++i)
                 {
-                    const double radius = body_.sphere(i).radius;
+                    const double radius = body.sphere(i).radius;
                     if (squaredDistance(geometry.sphereCentres[i]) <= radius * radius)
                     {
                         scratch.nearestObstacle[e] = obstacle;
@@ -268,16 +274,16 @@ namespace burstar
             }
             return false;
         };
-        if (entry.sphereCount > 0 && obstacles_.visitKernels(selections_[e], scratch.nearestObstacle[e], touches))
+        if (entry.sphereCount > 0 && obstacles.visitKernels(selections_[e], scratch.nearestObstacle[e], touches))
             return true;
         for (std::uint32_t k = entry.sphereCount; k < entry.partCount(); ++k)
         {
-            const RobotBody::Part solid = body_.part(geometry, e, k);
+            const RobotBody::Part solid = body.part(geometry, e, k);
             for (std::int32_t o : selections_[e].all)
             {
-                if (obstacles_.ballDistance(solid.pose.translation(), solid.boundRadius, o) > 0.0)
+                if (obstacles.ballDistance(solid.pose.translation(), solid.boundRadius, o) > 0.0)
                     continue;
-                const ObstacleSet::Entry &obstacle = obstacles_.entry(o);
+                const ObstacleSet::Entry &obstacle = obstacles.entry(o);
                 if (fclContact(*solid.geometry, solid.pose, *obstacle.geometry, obstacle.pose))
                 {
                     scratch.nearestObstacle[e] = o;

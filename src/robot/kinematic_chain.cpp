@@ -17,8 +17,9 @@ namespace burstar
             return std::memcmp(&a, &b, sizeof(double)) == 0;
         }
 
-        // out = parent * (rotation, translation), on the 3x4 part only (the last row stays 0 0 0 1).
-        void compose(const Eigen::Isometry3d &parent, const Eigen::Matrix3d &rotation,
+        // out = parent * (rotation, translation), on the 3x4 part only (the last row stays 0 0 0 1). Inlined into
+        // the loop of placeFrom, which runs once per link and query.
+        __attribute__((always_inline)) inline void compose(const Eigen::Isometry3d &parent, const Eigen::Matrix3d &rotation,
                      const Eigen::Vector3d &translation, Eigen::Isometry3d &out)
         {
             const double *p = parent.data();  // column-major 4x4
@@ -72,73 +73,74 @@ namespace burstar
         }
     }
 
-    void KinematicChain::place(std::size_t k, double value, double c, double s, Eigen::Isometry3d *poses) const
+    template <class Turn>
+    void KinematicChain::placeFrom(std::size_t first, const double *q, const Turn &turn,
+                                   Eigen::Isometry3d *poses) const
     {
-        const ChainLink &link = links_[k];
-        Eigen::Isometry3d &pose = poses[k];
-        if (link.parent < 0)
+        // Links are stored parents first, and a link below joint j comes after j's child link.
+        for (std::size_t k = first; k < links_.size(); ++k)
         {
-            pose.linear() = link.originRotation;
-            pose.translation() = link.originTranslation;
-        }
-        else
-            compose(poses[static_cast<std::size_t>(link.parent)], link.originRotation, link.originTranslation, pose);
-        double *m = pose.data();
-        switch (link.motion)
-        {
-            case Motion::Fixed:
-                break;
-            case Motion::RotateZ:
+            const ChainLink &link = links_[k];
+            Eigen::Isometry3d &pose = poses[k];
+            if (link.parent < 0)
             {
-                // pose <- pose * Rot(+-z, q): the first two columns mix.
-                const double sz = link.axisSign * s;
-                for (int row = 0; row < 3; ++row)
+                pose.linear() = link.originRotation;
+                pose.translation() = link.originTranslation;
+            }
+            else
+                compose(poses[static_cast<std::size_t>(link.parent)], link.originRotation, link.originTranslation,
+                        pose);
+            const auto j = static_cast<std::size_t>(link.joint);
+            double *m = pose.data();
+            switch (link.motion)
+            {
+                case Motion::Fixed:
+                    break;
+                case Motion::RotateZ:
                 {
-                    const double x = m[row], y = m[4 + row];
-                    m[row] = c * x + sz * y;
-                    m[4 + row] = c * y - sz * x;
+                    // pose <- pose * Rot(+-z, q): the first two columns mix.
+                    double c, s;
+                    turn(j, c, s);
+                    s *= link.axisSign;
+                    for (int row = 0; row < 3; ++row)
+                    {
+                        const double x = m[row], y = m[4 + row];
+                        m[row] = c * x + s * y;
+                        m[4 + row] = c * y - s * x;
+                    }
+                    break;
                 }
-                break;
+                case Motion::Rotate:
+                {
+                    // Rodrigues: Rot = c I + s [a]x + (1 - c) a a^T.
+                    double c, s;
+                    turn(j, c, s);
+                    const double t = 1.0 - c;
+                    const double ax = link.axis.x(), ay = link.axis.y(), az = link.axis.z();
+                    Eigen::Matrix3d rotation;
+                    rotation << c + t * ax * ax, t * ax * ay - s * az, t * ax * az + s * ay,
+                                t * ay * ax + s * az, c + t * ay * ay, t * ay * az - s * ax,
+                                t * az * ax - s * ay, t * az * ay + s * ax, c + t * az * az;
+                    const Eigen::Matrix3d linear = pose.linear() * rotation;
+                    pose.linear() = linear;
+                    break;
+                }
+                case Motion::Translate:
+                    pose.translation() += pose.linear() * (q[j] * link.axis);
+                    break;
             }
-            case Motion::Rotate:
-            {
-                // Rodrigues: Rot = c I + s [a]x + (1 - c) a a^T.
-                const double t = 1.0 - c;
-                const double ax = link.axis.x(), ay = link.axis.y(), az = link.axis.z();
-                Eigen::Matrix3d rotation;
-                rotation << c + t * ax * ax, t * ax * ay - s * az, t * ax * az + s * ay,
-                            t * ay * ax + s * az, c + t * ay * ay, t * ay * az - s * ax,
-                            t * az * ax - s * ay, t * az * ay + s * ax, c + t * az * az;
-                const Eigen::Matrix3d linear = pose.linear() * rotation;
-                pose.linear() = linear;
-                break;
-            }
-            case Motion::Translate:
-                pose.translation() += pose.linear() * (value * link.axis);
-                break;
         }
     }
 
     void KinematicChain::forward(const double *q, Eigen::Isometry3d *poses) const
     {
-        for (std::size_t k = 0; k < links_.size(); ++k)
+        const auto turn = [q](std::size_t j, double &c, double &s)
         {
-            const std::int32_t joint = links_[k].joint;
-            if (joint < 0)
-            {
-                place(k, 0.0, 1.0, 0.0, poses);
-                continue;
-            }
-            const double value = q[joint];
-            if (!revolute_[static_cast<std::size_t>(joint)])
-            {
-                place(k, value, 1.0, 0.0, poses);
-                continue;
-            }
             // Side by side, so that the compiler makes one sincos call of them.
-            const double c = std::cos(value), s = std::sin(value);
-            place(k, value, c, s, poses);
-        }
+            c = std::cos(q[j]);
+            s = std::sin(q[j]);
+        };
+        placeFrom(0, q, turn, poses);
     }
 
     std::size_t KinematicChain::update(const double *q, ChainPoses &state) const
@@ -171,18 +173,13 @@ namespace burstar
             }
             firstLink = std::min<std::size_t>(firstLink, jointLink_[j]);
         }
-        // Links are stored parents first, and a link below joint j comes after j's child link.
-        for (std::size_t k = firstLink; k < links_.size(); ++k)
+        const double *cosine = state.cosine.data(), *sine = state.sine.data();
+        const auto turn = [cosine, sine](std::size_t j, double &c, double &s)
         {
-            const std::int32_t joint = links_[k].joint;
-            if (joint < 0)
-                place(k, 0.0, 1.0, 0.0, state.poses.data());
-            else
-            {
-                const auto j = static_cast<std::size_t>(joint);
-                place(k, q[j], state.cosine[j], state.sine[j], state.poses.data());
-            }
-        }
+            c = cosine[j];
+            s = sine[j];
+        };
+        placeFrom(firstLink, q, turn, state.poses.data());
         return firstLink;
     }
 

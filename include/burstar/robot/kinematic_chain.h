@@ -70,8 +70,10 @@ namespace burstar
             Eigen::Vector3d originTranslation;
         };
 
-        // Link k's pose from its parent's: its joint's value (a translation's), cosine and sine (a rotation's).
-        void place(std::size_t k, double value, double c, double s, Eigen::Isometry3d *poses) const;
+        // The poses of links first, first + 1, ... from their parents'; turn(j, c, s) gives the cosine and sine of
+        // revolute joint j's value.
+        template <class Turn>
+        void placeFrom(std::size_t first, const double *q, const Turn &turn, Eigen::Isometry3d *poses) const;
 
         std::vector<ChainLink> links_;
         std::vector<std::uint32_t> jointLink_;  // per joint: the link it moves (its child)
