@@ -1,8 +1,8 @@
 #pragma once
 
 // The dense re-check of bur spines that several tests share: replay a BurPrimitives generator on given states
-// and check every certified spine at 0.002 rad steps with the exact checker (world and, where the checker
-// checks it, self-collision).
+// and check every certified spine at 0.002 rad steps with an exact collision check (burstar's checker: world
+// and, where it checks it, self-collision; or the test's own).
 
 #include <algorithm>
 #include <cmath>
@@ -28,18 +28,18 @@ namespace burstar_test
         bool passed{true};
     };
 
-    /// Replays a generator with `options` on at most `maxStates` of `states` (evenly strided), with a lattice of
-    /// spacing `primitiveLength` anchored at each state, and re-checks every certified spine densely. Records a
-    /// test failure and stops at the first colliding sample.
-    inline SpineCheck checkSpinesDensely(const ompl::base::SpaceInformationPtr &si,
-                                         const burstar::ClearanceValidityChecker &checker,
-                                         const std::vector<std::vector<double>> &states, double primitiveLength,
-                                         const burstar::BurPrimitives::Options &options, std::size_t maxStates,
-                                         const std::string &what = "")
+    /// Replays a generator on `provider` with `options` on at most `maxStates` of `states` (evenly strided), with
+    /// a lattice of spacing `primitiveLength` anchored at each state, and re-checks every certified spine densely
+    /// with isFree(joint vector). Records a test failure and stops at the first colliding sample.
+    template <class IsFree>
+    SpineCheck checkSpinesDensely(const ompl::base::SpaceInformationPtr &si, const burstar::ClearanceProvider &provider,
+                                  const burstar::JointVectorMap &map, const IsFree &isFree,
+                                  const std::vector<std::vector<double>> &states, double primitiveLength,
+                                  const burstar::BurPrimitives::Options &options, std::size_t maxStates,
+                                  const std::string &what = "")
     {
         SpineCheck result;
-        const burstar::JointVectorMap &map = checker.jointMap();
-        burstar::BurPrimitives burs(si, checker, map, options);
+        burstar::BurPrimitives burs(si, provider, map, options);
         burstar::JointLattice lattice;
         burstar::JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0)};
         for (std::size_t j = 0; j < map.size(); ++j)
@@ -68,7 +68,7 @@ namespace burstar_test
                 for (int k = 1; k <= samples; ++k)
                 {
                     s[move.joint] = q[move.joint] + length * k / samples;
-                    if (!checker.isCollisionFree(s.data()))
+                    if (!isFree(s.data()))
                     {
                         ADD_FAILURE() << what << ": spine of joint " << move.joint << " by " << length
                                       << " rad from state " << e << " collides at sample " << k << " of "
@@ -81,5 +81,17 @@ namespace burstar_test
         }
         result.layeredSpines = burs.layeredSpines();
         return result;
+    }
+
+    /// The same with burstar's checker, which also re-checks.
+    inline SpineCheck checkSpinesDensely(const ompl::base::SpaceInformationPtr &si,
+                                         const burstar::ClearanceValidityChecker &checker,
+                                         const std::vector<std::vector<double>> &states, double primitiveLength,
+                                         const burstar::BurPrimitives::Options &options, std::size_t maxStates,
+                                         const std::string &what = "")
+    {
+        return checkSpinesDensely(
+            si, checker, checker.jointMap(), [&checker](const double *q) { return checker.isCollisionFree(q); },
+            states, primitiveLength, options, maxStates, what);
     }
 }  // namespace burstar_test

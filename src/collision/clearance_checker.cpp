@@ -34,6 +34,47 @@ namespace burstar
             if (values.size() != size)
                 values.resize(size);
         }
+
+        // Taken off every half-space bound: far more than its rounding error, far less than any d_crit.
+        constexpr double kHalfSpaceSlack = 1e-8;
+        // Links within this many root clearances of an obstacle get one half-space per sphere, others one.
+        constexpr double kTightFactor = 2.0;
+
+        class HalfSpaceBound final : public ClearanceBound
+        {
+        public:
+            explicit HalfSpaceBound(const CollisionWorld &world)
+              : world_(world), planes_(world.halfSpaceCount()), linkBound_(world.robot().linkCount())
+            {
+            }
+
+            void record(const double *root, const ClearanceReport &report) override
+            {
+                // Tangent planes per sphere where a link comes within twice the clearance of an obstacle;
+                // farther pairs share one plane per link, which cannot limit a layer before that link has moved
+                // by the clearance.
+                world_.separatingHalfSpaces(root, geometry_, planes_.data(), linkBound_.data(),
+                                            kTightFactor * std::max(report.clearance, 0.0));
+            }
+
+            double bound(const double *q, double *linkBound) override
+            {
+                // The world updates its per-link bounds where the links moved; the caller's copy gets the slack.
+                const double bound = world_.halfSpaceDistance(q, planes_.data(), geometry_, linkBound_.data());
+                if (linkBound)
+                    for (std::size_t k = 0; k < linkBound_.size(); ++k)
+                        linkBound[k] = linkBound_[k] - kHalfSpaceSlack;
+                return bound - kHalfSpaceSlack;
+            }
+
+            bool linkProfile() const override { return true; }
+
+        private:
+            const CollisionWorld &world_;
+            std::vector<Eigen::Vector4d> planes_;  // recorded at the root
+            std::vector<double> linkBound_;        // per robot link, at geometry_'s configuration
+            RobotGeometry geometry_;
+        };
     }  // namespace
 
     ClearanceValidityChecker::ClearanceValidityChecker(const ob::SpaceInformationPtr &si,
@@ -157,6 +198,16 @@ namespace burstar
         distanceQueries_.fetch_add(1, std::memory_order_relaxed);
         const bool free = fillReport(jointVector(state), report, stopBelow);
         return free && si_->satisfiesBounds(state);
+    }
+
+    std::unique_ptr<ClearanceBound> ClearanceValidityChecker::makeClearanceBound() const
+    {
+        return std::make_unique<HalfSpaceBound>(*world_);
+    }
+
+    bool ClearanceValidityChecker::isRevolute(std::size_t dimension) const
+    {
+        return dimension < robot_->dof() && robot_->joints()[dimension].type != JointType::Prismatic;
     }
 
     bool ClearanceValidityChecker::isCollisionFree(const double *q) const

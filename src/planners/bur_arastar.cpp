@@ -86,8 +86,8 @@ namespace burstar
         burs_ = burs.get();
         if (burOptions_.layers > 1 && !burs->layered() && !warnedNoLayers_)
         {
-            OMPL_WARN("%s: bur_layers = %d needs burstar's ClearanceValidityChecker (the half-spaces of its "
-                      "world); with this checker every spine has one layer",
+            OMPL_WARN("%s: bur_layers = %d needs a ClearanceProvider that makes a ClearanceBound (as burstar's "
+                      "ClearanceValidityChecker does); with this checker every spine has one layer",
                       getName().c_str(), burOptions_.layers);
             warnedNoLayers_ = true;
         }

@@ -5,8 +5,6 @@
 
 #include <boost/math/constants/constants.hpp>
 
-#include "burstar/collision/clearance_checker.h"
-#include "burstar/collision/collision_world.h"
 #include "burstar/search/lattice.h"
 
 namespace ob = ompl::base;
@@ -17,45 +15,21 @@ namespace burstar
     {
         constexpr double kPi = boost::math::constants::pi<double>();
         constexpr double kInf = std::numeric_limits<double>::infinity();
-        // Taken off every half-space bound: far more than its rounding error, far less than any d_crit.
-        constexpr double kHalfSpaceSlack = 1e-8;
-        // Links within this many root clearances of an obstacle get one half-space per sphere, others one.
-        constexpr double kTightFactor = 2.0;
     }  // namespace
-
-    struct BurPrimitives::Layers
-    {
-        const CollisionWorld &world;
-        std::vector<Eigen::Vector4d> planes;  ///< recorded at the root of the current expansion
-        std::vector<double> linkBound;        ///< per robot link, at the geometry's configuration
-        std::vector<double> q;                ///< the end of the current layer
-        RobotGeometry geometry;
-    };
 
     BurPrimitives::BurPrimitives(const ob::SpaceInformationPtr &si, const ClearanceProvider &provider,
                                  const JointVectorMap &map, const Options &options)
-      : si_(si)
-      , provider_(provider)
-      , checker_(dynamic_cast<const ClearanceValidityChecker *>(&provider))
-      , map_(map)
-      , options_(options)
-      , revolute_(map.size(), 0)
-      , scratch_(si->allocState())
+      : si_(si), provider_(provider), map_(map), options_(options), revolute_(map.size(), 0),
+        scratch_(si->allocState())
     {
-        // The iterated spine relies on points moving along circles about the joint axis; that is known for
-        // burstar's own robot model and for SO2 dimensions, and assumed for nothing else.
+        // The iterated spine relies on points moving along circles about the joint axis; that is known for SO2
+        // dimensions and for those the provider says are revolute, and assumed for nothing else.
         for (std::size_t j = 0; j < map.size(); ++j)
-            revolute_[j] = map.wraps(j) ||
-                           (checker_ && j < checker_->robot().dof() &&
-                            checker_->robot().joints()[j].type != JointType::Prismatic);
-        // Layers need the half-spaces of burstar's own world; the checker's joint vector is the state's.
-        if (options_.layers > 1 && checker_)
-        {
-            const CollisionWorld &world = checker_->world();
-            layers_.reset(new Layers{world, std::vector<Eigen::Vector4d>(world.halfSpaceCount()),
-                                     std::vector<double>(world.robot().linkCount()),
-                                     std::vector<double>(world.robot().dof()), RobotGeometry()});
-        }
+            revolute_[j] = map.wraps(j) || provider.isRevolute(j);
+        if (options_.layers > 1)
+            bound_ = provider.makeClearanceBound();
+        if (bound_)
+            layerEnd_.resize(map.size());
     }
 
     BurPrimitives::~BurPrimitives()
@@ -90,23 +64,22 @@ namespace burstar
         return angle;
     }
 
-    double BurPrimitives::worldSpine(std::size_t joint, double clearance, const double *linkDistance,
-                                     double slack) const
+    double BurPrimitives::worldSpine(std::size_t joint, double clearance, const double *linkDistance) const
     {
         const ClearanceReport &r = report_;
         const bool revolute = revolute_[joint];
         const std::size_t links = r.linkCount();
-        if (options_.linkProfile && links > 0 && r.linkRadii.size() == links * r.jointRadii.size())
+        if (options_.linkProfile && linkDistance && links > 0 && r.linkRadii.size() == links * r.jointRadii.size())
         {
             double length = kInf;
             const double *radii = &r.linkRadii[joint * links];
             for (std::size_t k = 0; k < links; ++k)
                 if (radii[k] > 0.0)
-                    length = std::min(length, spineAngle(linkDistance[k] - options_.clearanceOffset - slack,
-                                                         radii[k], revolute));
+                    length =
+                        std::min(length, spineAngle(linkDistance[k] - options_.clearanceOffset, radii[k], revolute));
             return length;
         }
-        return spineAngle(clearance - options_.clearanceOffset - slack, r.jointRadii[joint], revolute);
+        return spineAngle(clearance - options_.clearanceOffset, r.jointRadii[joint], revolute);
     }
 
     double BurPrimitives::selfSpine(std::size_t joint) const
@@ -122,33 +95,32 @@ namespace burstar
     double BurPrimitives::spineLength(std::size_t joint) const
     {
         const ClearanceReport &r = report_;
-        return std::min(worldSpine(joint, r.clearance, r.linkDistance.data(), 0.0), selfSpine(joint));
+        return std::min(worldSpine(joint, r.clearance, r.linkDistance.data()), selfSpine(joint));
     }
 
     double BurPrimitives::layeredSpine(const double *q, std::size_t joint, int sign, double limit)
     {
         // Layer 1 is the root's spine. Each further layer starts where the last ended, at q1, and spends the
-        // half-space lower bound d(q1) <= the true clearance there: the segment [q, q1) is free by the layer
+        // provider's lower bound d(q1) <= the true clearance there: the segment [q, q1) is free by the layer
         // before, q1 and [q1, q2) by the bound, and so on. The root's radii stay valid enclosing radii, since a
         // motion of joint j alone keeps every point's distance to j's axis.
-        Layers &l = *layers_;
         const ClearanceReport &r = report_;
-        double t = worldSpine(joint, r.clearance, r.linkDistance.data(), 0.0);
+        double t = worldSpine(joint, r.clearance, r.linkDistance.data());
         const double stopBelow = options_.criticalDistance + options_.clearanceOffset;
+        double *linkBound = layerLinkBound_.empty() ? nullptr : layerLinkBound_.data();
         for (int layer = 1; layer < options_.layers && t < limit; ++layer)
         {
-            l.q[joint] = q[joint] + sign * t;
-            const double bound =
-                l.world.halfSpaceDistance(l.q.data(), l.planes.data(), l.geometry, l.linkBound.data());
+            layerEnd_[joint] = q[joint] + sign * t;
+            const double bound = bound_->bound(layerEnd_.data(), linkBound);
             ++layerEvaluations_;
-            if (!(bound - kHalfSpaceSlack >= stopBelow))
+            if (!(bound >= stopBelow))
                 break;
-            const double step = worldSpine(joint, bound, l.linkBound.data(), kHalfSpaceSlack);
+            const double step = worldSpine(joint, bound, linkBound);
             if (!(step > 0.0))
                 break;
             t += step;
         }
-        l.q[joint] = q[joint];
+        layerEnd_[joint] = q[joint];
         return t;
     }
 
@@ -157,26 +129,20 @@ namespace burstar
         const std::size_t n = lattice.dimension();
         ++distanceQueries_;
         const double stopBelow = options_.criticalDistance + options_.clearanceOffset;
-        if (checker_)
-            checker_->computeClearance(q, report_, stopBelow);
-        else
-        {
-            map_.fromVector(q, scratch_);
-            provider_.computeClearance(scratch_, report_, stopBelow);
-        }
+        map_.fromVector(q, scratch_);
+        provider_.computeClearance(scratch_, report_, stopBelow);
 
         const bool useBurs = !report_.stoppedEarly && report_.clearance - options_.clearanceOffset >=
                                                           options_.criticalDistance;
-        // Generalized burs: the separating half-spaces at the root, for the layers of every spine.
-        const bool layered = useBurs && layers_;
+        // Generalized burs: what the provider's bound needs at the root, for the layers of every spine.
+        const bool layered = useBurs && bound_;
         if (layered)
         {
-            // Tangent planes per sphere where a link comes within twice the clearance of an obstacle; farther
-            // pairs share one plane per link, which cannot limit a layer before that link has moved by d_c.
-            layers_->world.separatingHalfSpaces(q, layers_->geometry, layers_->planes.data(),
-                                                layers_->linkBound.data(),
-                                                kTightFactor * std::max(report_.clearance, 0.0));
-            std::copy(q, q + n, layers_->q.begin());
+            bound_->record(q, report_);
+            std::copy(q, q + n, layerEnd_.begin());
+            // The per-link bounds only where the spines use them.
+            const bool linkBounds = options_.linkProfile && bound_->linkProfile() && report_.linkCount() > 0;
+            layerLinkBound_.resize(linkBounds ? report_.linkCount() : 0);
         }
         const auto &joints = lattice.joints();
         for (std::uint32_t j = 0; j < n; ++j)

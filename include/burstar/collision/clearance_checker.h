@@ -53,6 +53,13 @@ namespace burstar
         // query), links not finished and selfClearance read 0 and the radii +inf, which no caller can over-trust.
         bool computeClearance(const ompl::base::State *state, ClearanceReport &report,
                               double stopBelow = -std::numeric_limits<double>::infinity()) const override;
+        /// The bound from separating half-spaces (CollisionWorld::separatingHalfSpaces at the root,
+        /// halfSpaceDistance elsewhere): per sphere where a link is within twice the root's clearance of an
+        /// obstacle, per link farther away. Exact geometry, so without the GJK margin; 1e-8 m is taken off for
+        /// rounding. With the per-link profile.
+        std::unique_ptr<ClearanceBound> makeClearanceBound() const override;
+        /// The robot's revolute and continuous joints.
+        bool isRevolute(std::size_t dimension) const override;
 
         // The same on joint vectors in chain order (no bounds check).
         bool isCollisionFree(const double *q) const;

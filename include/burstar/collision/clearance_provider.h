@@ -1,6 +1,7 @@
 #pragma once
 
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -41,9 +42,38 @@ namespace burstar
         std::size_t linkCount() const { return linkDistance.size(); }
     };
 
+    /// Lower bounds on the clearance near one root configuration, from what was recorded there: what the layers
+    /// of generalized burs spend instead of new clearance queries (BurPrimitives with layers > 1). Made by
+    /// ClearanceProvider::makeClearanceBound for one caller, which uses it from one thread at a time; it may keep
+    /// any working memory of its own, and the provider must outlive it.
+    ///
+    /// Configurations are joint vectors: the state space's dimensions in JointVectorMap order, as in
+    /// ClearanceReport.
+    class ClearanceBound
+    {
+    public:
+        virtual ~ClearanceBound() = default;
+
+        /// Records at root what bound() needs. report is what computeClearance gave for root, in full (not
+        /// stopped early), for a provider that takes something from it (burstar's checker: how near the robot
+        /// is, to choose where the bound must be tight).
+        virtual void record(const double *root, const ClearanceReport &report) = 0;
+
+        /// A lower bound on the distance between robot and world at q, in the units of ClearanceReport::clearance
+        /// and, like it, never above the true distance: over-estimating it lets the planner cut through
+        /// obstacles. <= 0 where nothing can be said. When linkBound is not null and linkProfile() is true, it
+        /// receives one lower bound per link (ClearanceReport::linkCount() entries) with the contract of
+        /// ClearanceReport::linkDistance. Called many times per root: should not allocate.
+        virtual double bound(const double *q, double *linkBound) = 0;
+
+        /// Whether bound() gives the per-link bounds.
+        virtual bool linkProfile() const = 0;
+    };
+
     /// The clearance extension of a StateValidityChecker. BurARAstar finds it with dynamic_cast on the space
     /// information's validity checker; any application can implement it next to its own checker to get burs.
-    /// Implementations must be thread-safe, like the checker itself.
+    /// Implementations must be thread-safe, like the checker itself. computeClearance is all a provider must
+    /// give; the optional methods below let the search do more (docs/api.md).
     class ClearanceProvider
     {
     public:
@@ -54,5 +84,14 @@ namespace burstar
         /// profile.
         virtual bool computeClearance(const ompl::base::State *state, ClearanceReport &report,
                                       double stopBelow = -std::numeric_limits<double>::infinity()) const = 0;
+
+        /// Optional: a new ClearanceBound for one caller, for generalized burs. The default, null, says the
+        /// provider cannot bound the clearance away from the states it is asked about: burs then keep one layer.
+        virtual std::unique_ptr<ClearanceBound> makeClearanceBound() const { return nullptr; }
+
+        /// Optional: true when dimension j is a revolute joint: moving it alone turns everything it moves
+        /// rigidly about one axis, so that points travel on circles and the iterated spine (spine_iterations)
+        /// may be used. SO2 dimensions are known to be; the default says nothing of the others (false).
+        virtual bool isRevolute(std::size_t /*dimension*/) const { return false; }
     };
 }  // namespace burstar

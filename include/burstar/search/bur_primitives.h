@@ -13,8 +13,6 @@
 
 namespace burstar
 {
-    class ClearanceValidityChecker;
-
     /// Moves from burs of free C-space (Lacevic et al.): one clearance query per state gives d_c and the
     /// enclosing radii R_j; the single-joint spine along joint j is certified collision-free for any motion
     /// shorter than d_c / R_j. Each spine is cut to the joint limits and floored to whole cells; where the
@@ -40,9 +38,9 @@ namespace burstar
             /// 1: one spine per joint and direction, the paper's bur. k > 1: a generalized bur (RGBT-Connect):
             /// each spine goes on for up to k layers; at the end of a layer the clearance is replaced by a lower
             /// bound from the separating half-spaces recorded at the root (no new distance query), and the
-            /// next layer's spine uses that bound with the root's radii. Needs burstar's own checker; with any
-            /// other provider only the first layer is used. The whole layered spine stays within the root's
-            /// self-collision bound.
+            /// next layer's spine uses that bound with the root's radii. Needs a provider that makes a
+            /// ClearanceBound (burstar's checker does); with any other only the first layer is used. The whole
+            /// layered spine stays within the root's self-collision bound.
             int layers{1};
         };
 
@@ -67,25 +65,23 @@ namespace burstar
         std::uint64_t layerEvaluations() const { return layerEvaluations_; }
         std::uint64_t layeredSpines() const { return layeredSpines_; }
         std::uint64_t layerCells() const { return layerCells_; }
-        /// Whether layers beyond the first are in use (layers > 1 and a provider that gives the geometry).
-        bool layered() const { return layers_ != nullptr; }
+        /// Whether layers beyond the first are in use (layers > 1 and a provider that makes a ClearanceBound).
+        bool layered() const { return bound_ != nullptr; }
         /// The last query's report, for tests and pictures.
         const ClearanceReport &lastReport() const { return report_; }
 
     private:
-        struct Layers;  // the half-spaces and the geometry of generalized burs
-
         double spineAngle(double clearance, double radius, bool revolute) const;
         double spineLength(std::size_t joint) const;
-        // The spine bound by the world alone: d / R_j, or with the link profile min_k d_k / R_jk.
-        double worldSpine(std::size_t joint, double clearance, const double *linkDistance, double slack) const;
+        // The spine bound by the world alone: d / R_j, or with the link profile (when linkDistance is not null)
+        // min_k d_k / R_jk.
+        double worldSpine(std::size_t joint, double clearance, const double *linkDistance) const;
         double selfSpine(std::size_t joint) const;
         // The layered spine of joint j in direction sign from q, within limit (radians).
         double layeredSpine(const double *q, std::size_t joint, int sign, double limit);
 
         ompl::base::SpaceInformationPtr si_;
         const ClearanceProvider &provider_;
-        const ClearanceValidityChecker *checker_;  ///< the same provider, when it is burstar's own (no state copy)
         const JointVectorMap &map_;
         Options options_;
         std::vector<char> revolute_;
@@ -98,6 +94,10 @@ namespace burstar
         std::uint64_t layerEvaluations_{0};
         std::uint64_t layeredSpines_{0};
         std::uint64_t layerCells_{0};
-        std::unique_ptr<Layers> layers_;
+        // Generalized burs: the provider's bound, recorded at the root of the current expansion; the end of the
+        // current layer; the per-link bounds there.
+        std::unique_ptr<ClearanceBound> bound_;
+        std::vector<double> layerEnd_;
+        std::vector<double> layerLinkBound_;
     };
 }  // namespace burstar
