@@ -19,8 +19,9 @@ namespace burstar
 
         // out = parent * (rotation, translation), on the 3x4 part only (the last row stays 0 0 0 1). Inlined into
         // the loop of placeFrom, which runs once per link and query.
-        __attribute__((always_inline)) inline void compose(const Eigen::Isometry3d &parent, const Eigen::Matrix3d &rotation,
-                     const Eigen::Vector3d &translation, Eigen::Isometry3d &out)
+        __attribute__((always_inline)) inline void compose(const Eigen::Isometry3d &parent,
+                                                           const Eigen::Matrix3d &rotation,
+                                                           const Eigen::Vector3d &translation, Eigen::Isometry3d &out)
         {
             const double *p = parent.data();  // column-major 4x4
             const double *r = rotation.data();
