@@ -450,11 +450,6 @@ TEST_P(AnytimeContract, CheckerRejectingAllButStartAndGoalGivesNoPath)
     EXPECT_EQ(planner->solve(generous()), ob::PlannerStatus::TIMEOUT);
     EXPECT_FALSE(w.pdef->hasSolution());
 
-    if (std::get<0>(GetParam()) == "BurARAstar" && std::get<1>(GetParam()) == WorldKind::PlanarArm)
-        GTEST_SKIP() << "known bug (issue 14, item 3): BurPrimitives finds burstar's checker with dynamic_cast and "
-                        "asks its non-virtual joint-vector computeClearance, so a subclass's overrides are bypassed "
-                        "and burs cross states the subclass rejects (" << planner->expansions()
-                     << " expansions here); remove this skip once the search sees only ClearanceProvider";
     // Nothing but the start was ever valid to expand.
     EXPECT_EQ(planner->expansions(), 1u);
 }
