@@ -159,6 +159,26 @@ namespace burstar
         return free && si_->satisfiesBounds(state);
     }
 
+    bool ClearanceValidityChecker::jointCoupling(JointCoupling &coupling) const
+    {
+        // A point's distance from a revolute axis changes only by the motion of the joints between that axis and
+        // the point (those below it in the tree); a translation moves every point it carries at speed 1 whatever
+        // the other joints do.
+        const auto &joints = robot_->joints();
+        const std::size_t dof = joints.size();
+        coupling.joints = dof;
+        coupling.distal.assign(dof * dof, 0);
+        for (std::size_t i = 0; i < dof; ++i)
+        {
+            if (joints[i].type == JointType::Prismatic)
+                continue;
+            for (std::size_t j = 0; j < dof; ++j)
+                coupling.distal[i * dof + j] =
+                    j != i && robot_->moves(i, static_cast<std::size_t>(joints[j].link)) ? 1 : 0;
+        }
+        return true;
+    }
+
     bool ClearanceValidityChecker::isCollisionFree(const double *q) const
     {
         collisionChecks_.fetch_add(1, std::memory_order_relaxed);

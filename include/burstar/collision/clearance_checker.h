@@ -53,6 +53,8 @@ namespace burstar
         // query), links not finished and selfClearance read 0 and the radii +inf, which no caller can over-trust.
         bool computeClearance(const ompl::base::State *state, ClearanceReport &report,
                               double stopBelow = -std::numeric_limits<double>::infinity()) const override;
+        /// The robot model's chain: a revolute joint's radius changes with the joints whose links lie below it.
+        bool jointCoupling(JointCoupling &coupling) const override;
 
         // The same on joint vectors in chain order (no bounds check).
         bool isCollisionFree(const double *q) const;

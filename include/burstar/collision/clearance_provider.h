@@ -41,6 +41,22 @@ namespace burstar
         std::size_t linkCount() const { return linkDistance.size(); }
     };
 
+    /// How the radii of a ClearanceReport can change while several joints move at once: what certifying a
+    /// straight joint-space motion of several joints from one report needs (docs/algorithm.md, "Spines of
+    /// several joints"). For joint i write rho_i(p) for the speed at which joint i's motion moves robot point
+    /// p per unit of joint motion (revolute: p's distance from joint i's axis; prismatic: 1), so that R_i bounds
+    /// rho_i over the points joint i moves. distal[i * joints + j] != 0 says that joint j's motion can change
+    /// rho_i, and then by at most its own speed: d rho_i(p) / dt <= sum over such j of |dq_j/dt| rho_j(p). A
+    /// revolute joint of a chain has every joint beyond it there; a translation, or a dimension whose radius no
+    /// other dimension changes (a point robot's coordinates), has a row of zeros.
+    struct JointCoupling
+    {
+        std::size_t joints{0};
+        std::vector<char> distal;  ///< joints x joints, row-major
+
+        bool isDistal(std::size_t i, std::size_t j) const { return distal[i * joints + j] != 0; }
+    };
+
     /// The clearance extension of a StateValidityChecker. BurARAstar finds it with dynamic_cast on the space
     /// information's validity checker; any application can implement it next to its own checker to get burs.
     /// Implementations must be thread-safe, like the checker itself.
@@ -54,5 +70,10 @@ namespace burstar
         /// profile.
         virtual bool computeClearance(const ompl::base::State *state, ClearanceReport &report,
                                       double stopBelow = -std::numeric_limits<double>::infinity()) const = 0;
+
+        /// Fills coupling and returns true when the provider knows how its radii change along motions of several
+        /// joints (JointCoupling). The default knows nothing: motions of several joints at once are then never
+        /// certified from this provider's reports, only checked.
+        virtual bool jointCoupling(JointCoupling & /*coupling*/) const { return false; }
     };
 }  // namespace burstar
