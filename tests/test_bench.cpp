@@ -154,10 +154,11 @@ namespace
                   (std::vector<std::string>{"geometric_BurARAstar|2|2|2|2|0,1",
                                             "geometric_LatticeARAstar|2|2|2|2|0,1",
                                             "geometric_RRTConnect|2|2|2|2|0,1"}));
-        // The ARA* planners report their first solution; the sampling baseline has no such column value.
+        // The ARA* planners report their first solution (the guide path, published before any expansion) and
+        // the search's own; the sampling baseline has no such column value.
         EXPECT_EQ(query(database, "SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid "
-                                  "WHERE p.name LIKE '%ARAstar' AND r.first_solution_expansions > 0 AND "
-                                  "r.final_epsilon = 1"),
+                                  "WHERE p.name LIKE '%ARAstar' AND r.first_solution_expansions = 0 AND "
+                                  "r.search_first_solution_expansions > 0 AND r.final_epsilon = 1"),
                   std::vector<std::string>{"4"});
 
         const std::set<std::string> progressColumns = columnsOf(database, "progress");

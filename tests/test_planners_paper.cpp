@@ -60,6 +60,8 @@ namespace
     {
         auto planner = std::make_shared<Planner>(problem.setup->getSpaceInformation());
         planner->setHeuristic(heuristic);
+        // The search's own first solution, not the guide path (the default publishes that first).
+        planner->setPublishGuide(false);
         planner->setEpsilon(epsilon);
         planner->setPrimitiveLength(degrees * M_PI / 180.0);
         planner->setPlanningTime(planningTime);
@@ -153,7 +155,8 @@ TEST_F(PaperScenarios, EveryBurSuccessorIsCollisionFreeAlongItsWholeEdge)
                 auto planner = std::make_shared<burstar::BurARAstar>(problem.setup->getSpaceInformation());
                 planner->setPrimitiveLength(8 * M_PI / 180.0);
                 planner->setEpsilon(dof == 2 ? 10.0 : 50.0);
-                planner->setRepairTime(0.0);
+                // The first solution is the guide path itself: the search runs in the repair time.
+                planner->setRepairTime(30.0);
                 planner->setMaxStates(dof == 2 ? 100000 : 20000);
                 planner->setBurLayers(layers);
                 planner->recordExpansions(true);

@@ -70,6 +70,9 @@ namespace burstar
                              &ARAStarPlanner::getExperienceWeight, "1.:0.5:10.");
         declareParam<double>("guide_time", this, &ARAStarPlanner::setGuideTime, &ARAStarPlanner::getGuideTime,
                              "0.1:0.1:10.");
+        planner_params::declareTrueFalse(
+            *this, "publish_guide", [this](bool enabled) { setPublishGuide(enabled); },
+            [this] { return getPublishGuide(); });
         planner_params::declareWholeNumber<unsigned int>(
             *this, "seed", [this](unsigned int seed) { setSeed(seed); }, [this] { return getSeed(); }, 0u);
         planner_params::declareWholeNumber<unsigned long>(
@@ -211,6 +214,10 @@ namespace burstar
         searchStarted_ = false;
         firstSolutionTime_ = 0.0;
         firstSolutionExpansions_ = 0;
+        searchSolutionTime_ = -1.0;
+        searchSolutionExpansions_ = 0;
+        guide_.clear();
+        guideStatistics_ = GuideTree::Statistics();
         publishedCost_ = kInf;
         exhausted_ = false;
         memoryLimitHit_ = false;
@@ -286,12 +293,17 @@ namespace burstar
         guideWaypoints_ = 0;
         experienceWeightUsed_ = 0.0;
         experienceActive_ = false;
+        guide_.clear();
+        guideStatistics_ = GuideTree::Statistics();
         if (useExperience_)
         {
             const auto started = std::chrono::steady_clock::now();
             const double limit = std::min(planningTime_, guideTimeLimit_);
             const auto stop = [&] { return ptc() || secondsSince(started) >= limit; };
-            const auto guide = findGuidePath(si_, *map_, startValues, targets.front(), seed_, stop);
+            GuideTree tree(si_, *map_, seed_, GuideTree::Options());
+            guide_ = tree.solve(startValues, targets.front(), stop);
+            guideStatistics_ = tree.statistics();
+            const auto &guide = guide_;
             guideTime_ = secondsSince(started);
             if (guide.empty())
                 OMPL_WARN("%s: no guide path found in %.3f s: using the joint-distance heuristic",
@@ -341,9 +353,25 @@ namespace burstar
             path->append(state);
         }
         si_->freeState(state);
+        publishPath(path, search_->finished() && !experienceActive_);
+    }
 
+    void ARAStarPlanner::publishGuide()
+    {
+        auto path = std::make_shared<og::PathGeometric>(si_);
+        ob::State *state = si_->allocState();
+        for (const auto &waypoint : guide_)
+        {
+            map_->fromVector(waypoint.data(), state);
+            path->append(state);
+        }
+        si_->freeState(state);
+        publishPath(path, false);
+    }
+
+    void ARAStarPlanner::publishPath(const std::shared_ptr<og::PathGeometric> &path, bool optimal)
+    {
         const ob::Cost cost = path->cost(opt_);
-        const bool optimal = search_->finished() && !experienceActive_;
         if (!(cost.value() < publishedCost_) && !optimal)
             return;
         publishedCost_ = std::min(publishedCost_, cost.value());
@@ -373,6 +401,16 @@ namespace burstar
         }
         else if (search_->finished() || exhausted_)
             return publishedCost_ < kInf ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::TIMEOUT;
+        if (publishGuide_ && !guide_.empty() && publishedCost_ == kInf)
+        {
+            // The guide is a collision-free path to the goal (every edge certified or checked): the first
+            // solution, whatever becomes of the search that follows it.
+            publishGuide();
+            firstSolutionTime_ = secondsSince(started);
+            firstSolutionExpansions_ = 0;
+            if (repairTime_ == 0.0 || opt_->isSatisfied(ob::Cost(publishedCost_)))
+                return ob::PlannerStatus::EXACT_SOLUTION;
+        }
 
         const double firstDeadline = planningTime_;
         const double totalDeadline = repairTime_;
@@ -397,6 +435,11 @@ namespace burstar
             updateProgress();
             if (outcome == ARAStar::Outcome::Solved)
             {
+                if (searchSolutionTime_ < 0.0)
+                {
+                    searchSolutionTime_ = secondsSince(started);
+                    searchSolutionExpansions_ = search_->expansions();
+                }
                 if (publishedCost_ == kInf)
                 {
                     firstSolutionTime_ = secondsSince(started);
@@ -434,6 +477,13 @@ namespace burstar
         }
         if (memoryLimitHit_)
             OMPL_WARN("%s: memory limit: stopped at max_states = %lu lattice states", getName().c_str(), maxStates_);
+        if (!guide_.empty() && publishedCost_ == kInf)
+        {
+            // publish_guide = 0 and the search found nothing: a run that found a guide never ends without a path.
+            publishGuide();
+            firstSolutionTime_ = secondsSince(started);
+            firstSolutionExpansions_ = search_->expansions();
+        }
         updateProgress();
         latticeStates_ = graph_->stateCount();
         OMPL_INFORM("%s: %lu expansions, %lu states, epsilon %g, cost %s", getName().c_str(),
@@ -453,6 +503,12 @@ namespace burstar
         data.properties["lattice states INTEGER"] = std::to_string(latticeStates_);
         data.properties["guide path time REAL"] = toString(guideTime_);
         data.properties["guide waypoints INTEGER"] = std::to_string(guideWaypoints_);
+        data.properties["guide distance queries INTEGER"] = std::to_string(guideStatistics_.distanceQueries);
+        data.properties["guide spines INTEGER"] = std::to_string(guideStatistics_.spines);
+        data.properties["search first solution time REAL"] =
+            searchSolutionTime_ >= 0.0 ? toString(searchSolutionTime_) : "inf";
+        data.properties["search first solution expansions INTEGER"] =
+            searchSolutionTime_ >= 0.0 ? std::to_string(searchSolutionExpansions_) : "";
         data.properties["experience weight REAL"] = toString(experienceWeightUsed_);
         data.properties["search exhausted BOOLEAN"] = exhausted_ ? "1" : "0";
         data.properties["memory limit reached BOOLEAN"] = memoryLimitHit_ ? "1" : "0";

@@ -7,10 +7,12 @@
 #include <vector>
 
 #include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
 
 #include "burstar/problem/joint_vector.h"
 #include "burstar/search/arastar.h"
 #include "burstar/search/experience.h"
+#include "burstar/search/guide_tree.h"
 #include "burstar/search/joint_lattice_graph.h"
 
 namespace burstar
@@ -59,6 +61,11 @@ namespace burstar
         /// Seconds the guide path may take before the search goes on with the joint-distance heuristic.
         void setGuideTime(double seconds);
         double getGuideTime() const { return guideTimeLimit_; }
+        /// true (the default): the guide path is the first solution, published as soon as it is found.
+        /// false: the first solution is the search's own; the guide is published only when a run would
+        /// otherwise end without a solution (time up, memory limit, lattice exhausted).
+        void setPublishGuide(bool publish) { publishGuide_ = publish; }
+        bool getPublishGuide() const { return publishGuide_; }
         void setSeed(unsigned int seed) { seed_ = seed; }
         unsigned int getSeed() const { return seed_; }
         /// "paper" follows the authors' implementation where it changes counts (docs/algorithm.md lists every
@@ -67,9 +74,16 @@ namespace burstar
         void setPreset(const std::string &preset);
         std::string getPreset() const { return preset_; }
 
-        /// Results of the last solve, also reported as planner-data properties.
+        /// Results of the last solve, also reported as planner-data properties. With the experience heuristic
+        /// the first solution is the guide path itself, published as soon as it is found (0 expansions);
+        /// searchSolutionTime() and searchSolutionExpansions() then tell when the search found its own
+        /// (searchSolutionTime() < 0: not yet).
         double firstSolutionTime() const { return firstSolutionTime_; }
         std::uint64_t firstSolutionExpansions() const { return firstSolutionExpansions_; }
+        double searchSolutionTime() const { return searchSolutionTime_; }
+        std::uint64_t searchSolutionExpansions() const { return searchSolutionExpansions_; }
+        /// The guide's figures: distance queries, spines, nodes (GuideTree::Statistics).
+        const GuideTree::Statistics &guideStatistics() const { return guideStatistics_; }
         std::uint64_t expansions() const { return expansions_.load(); }
         double currentEpsilon() const { return epsilon_.load(); }
         double bestCost() const { return bestCost_.load(); }
@@ -98,6 +112,8 @@ namespace burstar
     private:
         ompl::base::PlannerStatus startSearch(const ompl::base::PlannerTerminationCondition &ptc);
         void publishSolution();
+        void publishGuide();
+        void publishPath(const std::shared_ptr<ompl::geometric::PathGeometric> &path, bool optimal);
         void updateProgress();
         void releaseSearch();
 
@@ -112,6 +128,7 @@ namespace burstar
         std::string preset_{"default"};
         bool recordExpansions_{false};
         bool useExperience_{true};
+        bool publishGuide_{true};
         double experienceWeight_{5.0};
         unsigned int seed_{1};
         double guideTimeLimit_{5.0};
@@ -135,6 +152,10 @@ namespace burstar
 
         double firstSolutionTime_{0.0};
         std::uint64_t firstSolutionExpansions_{0};
+        double searchSolutionTime_{-1.0};  ///< < 0 until the search itself finds a path
+        std::uint64_t searchSolutionExpansions_{0};
+        std::vector<std::vector<double>> guide_;  ///< the last guide path (empty: none), published as a solution
+        GuideTree::Statistics guideStatistics_;
         double publishedCost_;
         bool exhausted_{false};
         bool memoryLimitHit_{false};

@@ -7,20 +7,11 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include "burstar/problem/joint_vector.h"
+#include "burstar/search/guide_tree.h"
 #include "burstar/search/joint_lattice_graph.h"
 
 namespace burstar
 {
-    /// A collision-free joint-space path from start to goal found quickly by a bidirectional random tree
-    /// (RRT-Connect style, every extension checked by the space information's motion validator) and shortened
-    /// by shortcuts. Deterministic for a given seed. Empty when none was found before stop() said stop or
-    /// maxExtensions ran out.
-    std::vector<std::vector<double>> findGuidePath(const ompl::base::SpaceInformationPtr &si,
-                                                   const JointVectorMap &map, const std::vector<double> &start,
-                                                   const std::vector<double> &goal, std::uint32_t seed,
-                                                   const std::function<bool()> &stop,
-                                                   std::size_t maxExtensions = 200000);
-
     /// The path with waypoints added so that consecutive ones are at most spacing apart (the shorter way round
     /// on wrapping joints).
     std::vector<std::vector<double>> densifyPath(const JointLatticeGraph &graph,

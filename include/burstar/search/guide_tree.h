@@ -1,0 +1,149 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include <ompl/base/SpaceInformation.h>
+
+#include "burstar/collision/clearance_provider.h"
+#include "burstar/problem/joint_vector.h"
+
+namespace burstar
+{
+    class ClearanceValidityChecker;
+    class SpineCertificate;
+
+    /// The planner of the guide path: RRT-Connect's two trees (Kuffner and LaValle), grown with burs where the
+    /// space information's validity checker is a ClearanceProvider that gives its JointCoupling (Lacevic's
+    /// RBT-Connect). A node farther than d_crit from the world grows a whole bur from one distance query: spines
+    /// towards the random sample and towards random states around it, each as long as the query certifies
+    /// (SpineCertificate), so no spine is edge-checked. The other tree connects by spines towards the new node,
+    /// one distance query each. Nodes within d_crit of the world, and every node without a provider, grow by
+    /// RRT-Connect's steps, each checked by the motion validator. Nearest neighbours come from OMPL's GNAT.
+    /// Every edge of the returned path is thus certified or checked; random shortcuts then shorten it (their
+    /// ends certified from the waypoints' reports where possible, the rest checked).
+    ///
+    /// Deterministic for a given seed: every random draw comes from one generator in a fixed order, and the
+    /// nearest-neighbour answers are exact.
+    class GuideTree
+    {
+    public:
+        struct Options
+        {
+            double criticalDistance{0.03};  ///< d_crit [m]: nodes nearer the world grow by checked steps
+            unsigned int spines{7};         ///< spines per bur
+            double spineReach{3.141592653589793};  ///< a spine's target lies at most this far (rad)
+            unsigned int connectSteps{50};  ///< spines in one connect attempt (checked steps are not limited)
+            std::size_t maxIterations{200000};
+            unsigned int shortcutAttempts{100};
+            bool useBurs{true};  ///< false: the checked RRT-Connect tree even where burs could be grown
+            /// A spine towards the sample or the other tree that stops short is completed, where free, by the
+            /// checked rest of RRT-Connect's step (only the part beyond the spine is checked).
+            bool completeSteps{false};
+            /// Certifying a motion by spines from both ends: at most this many further spines (each a distance
+            /// query) per end, and none once a spine was shorter than walkMinimum (rad).
+            unsigned int walkSpines{4};
+            double walkMinimum{0.035};
+            /// Checked steps walked by spines: 0 no, 1 from the node, 2 from both ends.
+            unsigned int walkSteps{0};
+        };
+
+        struct Statistics
+        {
+            bool burs{false};  ///< whether burs were grown (a provider with a usable coupling)
+            std::size_t iterations{0};
+            std::size_t nodes{0};
+            std::size_t distanceQueries{0};
+            std::size_t burCount{0};
+            std::size_t spines{0};  ///< certified spines added as edges
+            double spineLength{0.0};  ///< their total length (rad) where they stopped short
+            std::size_t checkedSteps{0};
+            std::size_t certifiedMotions{0};  ///< motions found free by spines alone, without a motion check
+        };
+
+        GuideTree(const ompl::base::SpaceInformationPtr &si, const JointVectorMap &map, std::uint32_t seed,
+                  const Options &options);
+        ~GuideTree();
+        GuideTree(const GuideTree &) = delete;
+        GuideTree &operator=(const GuideTree &) = delete;
+
+        /// A collision-free path from start to goal, or empty when none was found before stop() said stop or
+        /// maxIterations ran out. Shortcut unless shortcutAttempts is 0.
+        std::vector<std::vector<double>> solve(const std::vector<double> &start, const std::vector<double> &goal,
+                                               const std::function<bool()> &stop);
+
+        const Statistics &statistics() const { return statistics_; }
+        /// The last path's edges before shortcuts: for each edge i -> i+1, whether a spine certified it (else it
+        /// was checked by the motion validator). For tests.
+        const std::vector<char> &certifiedEdges() const { return certifiedEdges_; }
+        /// The path before shortcuts. For tests.
+        const std::vector<std::vector<double>> &unshortenedPath() const { return rawPath_; }
+
+    private:
+        struct Tree;
+        enum class Extend
+        {
+            Trapped,
+            Advanced,
+            Reached
+        };
+
+        double distance(const double *p, const double *q) const;
+        void difference(const double *from, const double *to, double *out) const;
+        void advance(const double *q, const double *delta, double t, double *out) const;
+        void sampleState(double *out);
+        bool motionValid(const double *p, const double *q);
+        // The motion p -> q certified by spines from both ends (reports given or null: that end is not walked
+        // from), the rest checked.
+        bool segmentFree(const double *p, const ClearanceReport *fromP, bool walkP, const double *q,
+                         const ClearanceReport *fromQ, bool walkQ);
+        // The report of tree node i, queried on first use; null when burs are off.
+        const ClearanceReport *report(Tree &tree, std::size_t node);
+        const ClearanceReport &query(const double *q, ClearanceReport &out);
+        bool bursAt(const ClearanceReport *r) const;
+        std::size_t addNode(Tree &tree, const double *q, std::size_t parent, bool certified);
+
+        Extend checkedStep(Tree &tree, std::size_t near, const double *target, std::size_t &added);
+        // Grows the tree towards target; added is the node the other tree should connect to.
+        Extend grow(Tree &tree, const double *target, std::size_t &added);
+        // The spine from node towards target, at most limit far; complete: the rest of the way checked.
+        Extend spineStep(Tree &tree, std::size_t node, const ClearanceReport &r, const double *target, double limit,
+                         bool complete, std::size_t &added);
+        Extend connect(Tree &tree, const double *target, std::size_t &reached, const std::function<bool()> &stop);
+        std::vector<std::vector<double>> join(const Tree &fromStart, std::size_t a, const Tree &fromGoal,
+                                              std::size_t b);
+        void shortcut(std::vector<std::vector<double>> &path, const std::function<bool()> &stop);
+
+        ompl::base::SpaceInformationPtr si_;
+        const JointVectorMap &map_;
+        Options options_;
+        std::size_t n_;
+        std::mt19937 rng_;
+        const ClearanceProvider *provider_{nullptr};
+        const ClearanceValidityChecker *checker_{nullptr};
+        std::unique_ptr<SpineCertificate> certificate_;
+        ompl::base::State *a_;
+        ompl::base::State *b_;
+        double range_;
+        double minimumStep_;
+        std::vector<double> sample_, target_, delta_, step_, end_, query_;
+        std::vector<double> walkDelta_, walkState_, walkStep_;
+        ClearanceReport walkReport_[2];
+        ClearanceReport scratchReport_;
+        std::vector<ClearanceReport> pathReports_;  ///< per waypoint of the path being shortened
+        std::vector<char> pathReportReady_;
+        std::vector<char> certifiedEdges_;
+        std::vector<std::vector<double>> rawPath_;
+        Statistics statistics_;
+    };
+
+    /// GuideTree::solve with the default options and the given seed, stop and iteration budget.
+    std::vector<std::vector<double>> findGuidePath(const ompl::base::SpaceInformationPtr &si,
+                                                   const JointVectorMap &map, const std::vector<double> &start,
+                                                   const std::vector<double> &goal, std::uint32_t seed,
+                                                   const std::function<bool()> &stop,
+                                                   std::size_t maxExtensions = 200000);
+}  // namespace burstar

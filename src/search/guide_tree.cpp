@@ -1,0 +1,483 @@
+#include "burstar/search/guide_tree.h"
+
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <numeric>
+#include <unordered_set>
+
+#include <boost/math/constants/constants.hpp>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+
+#include "burstar/collision/clearance_checker.h"
+#include "burstar/search/spine_certificate.h"
+
+namespace ob = ompl::base;
+
+namespace burstar
+{
+    namespace
+    {
+        constexpr double kPi = boost::math::constants::pi<double>();
+        constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+        constexpr std::size_t kQuery = kNone - 1;  ///< the element standing for the query point in the GNAT
+    }  // namespace
+
+    // One tree of the bidirectional search: joint vectors in a flat array, parent links, whether the edge to the
+    // parent is a certified spine, the distance reports of the nodes queried so far, and a GNAT over node indices.
+    struct GuideTree::Tree
+    {
+        std::size_t dimension;
+        std::vector<double> nodes;
+        std::vector<std::size_t> parent;
+        std::vector<char> certified;
+        std::vector<std::size_t> reportOf;
+        std::deque<ClearanceReport> reports;  ///< a deque: references stay valid as it grows
+        ompl::NearestNeighborsGNATNoThreadSafety<std::size_t> nearest;
+        const double *query{nullptr};
+
+        std::size_t size() const { return parent.size(); }
+        const double *node(std::size_t i) const { return i == kQuery ? query : &nodes[i * dimension]; }
+    };
+
+    GuideTree::GuideTree(const ob::SpaceInformationPtr &si, const JointVectorMap &map, std::uint32_t seed,
+                         const Options &options)
+      : si_(si)
+      , map_(map)
+      , options_(options)
+      , n_(map.size())
+      , rng_(seed)
+      , a_(si->allocState())
+      , b_(si->allocState())
+      , sample_(n_)
+      , target_(n_)
+      , delta_(n_)
+      , step_(n_)
+      , end_(n_)
+      , query_(n_)
+      , walkDelta_(n_)
+      , walkState_(n_)
+      , walkStep_(n_)
+    {
+        // OMPL's RRTConnect default range: a fifth of the space's largest extent.
+        range_ = 0.2 * si->getMaximumExtent();
+        // A spine shorter than one step of the motion validator gains nothing over a checked step.
+        minimumStep_ = si->getStateValidityCheckingResolution() * si->getMaximumExtent();
+        provider_ = dynamic_cast<const ClearanceProvider *>(si->getStateValidityChecker().get());
+        checker_ = dynamic_cast<const ClearanceValidityChecker *>(provider_);
+        JointCoupling coupling;
+        if (options_.useBurs && provider_ && provider_->jointCoupling(coupling) && coupling.joints == n_)
+        {
+            certificate_ = std::make_unique<SpineCertificate>(coupling);
+            if (!certificate_->usable())
+                certificate_.reset();
+        }
+    }
+
+    GuideTree::~GuideTree()
+    {
+        si_->freeState(a_);
+        si_->freeState(b_);
+    }
+
+    double GuideTree::distance(const double *p, const double *q) const
+    {
+        double sum = 0.0;
+        for (std::size_t j = 0; j < n_; ++j)
+        {
+            double d = std::abs(p[j] - q[j]);
+            if (map_.wraps(j) && d > kPi)
+                d = 2.0 * kPi - d;
+            sum += d * d;
+        }
+        return std::sqrt(sum);
+    }
+
+    void GuideTree::difference(const double *from, const double *to, double *out) const
+    {
+        for (std::size_t j = 0; j < n_; ++j)
+        {
+            out[j] = to[j] - from[j];
+            if (map_.wraps(j))
+                out[j] = std::remainder(out[j], 2.0 * kPi);
+        }
+    }
+
+    void GuideTree::advance(const double *q, const double *delta, double t, double *out) const
+    {
+        for (std::size_t j = 0; j < n_; ++j)
+        {
+            out[j] = q[j] + t * delta[j];
+            if (map_.wraps(j))
+                out[j] = std::remainder(out[j], 2.0 * kPi);
+        }
+    }
+
+    void GuideTree::sampleState(double *out)
+    {
+        for (std::size_t j = 0; j < n_; ++j)
+            out[j] = std::uniform_real_distribution<double>(map_.lower()[j], map_.upper()[j])(rng_);
+    }
+
+    bool GuideTree::motionValid(const double *p, const double *q)
+    {
+        map_.fromVector(p, a_);
+        map_.fromVector(q, b_);
+        return si_->checkMotion(a_, b_);
+    }
+
+    bool GuideTree::segmentFree(const double *p, const ClearanceReport *fromP, bool walkP, const double *q,
+                                const ClearanceReport *fromQ, bool walkQ)
+    {
+        // Certified from both ends in turn, as far as spines reach: [0, low] from p's side, [high, 1] from q's.
+        // Each spine from a front without a report costs a distance query there, worth it only while spines are
+        // long; what is left between the fronts is checked by the motion validator.
+        difference(p, q, walkDelta_.data());
+        const double length =
+            std::sqrt(std::inner_product(walkDelta_.begin(), walkDelta_.end(), walkDelta_.begin(), 0.0));
+        double low = 0.0, high = 1.0;
+        const ClearanceReport *front[2] = {fromP, fromQ};
+        bool open[2] = {walkP, walkQ};
+        unsigned int spines[2] = {0, 0};
+        for (unsigned int k = 0; open[0] || open[1]; ++k)
+        {
+            const int side = open[k % 2] ? int(k % 2) : 1 - int(k % 2);
+            if (!front[side])
+            {
+                advance(p, walkDelta_.data(), side == 0 ? low : high, walkState_.data());
+                front[side] = &query(walkState_.data(), walkReport_[side]);
+                // The query tells validity too: a blocked end ends the check at once.
+                if (!(front[side]->clearance > 0.0))
+                    return false;
+            }
+            if (!bursAt(front[side]) || spines[side]++ > options_.walkSpines)
+            {
+                open[side] = false;
+                continue;
+            }
+            const double span = high - low;
+            for (std::size_t j = 0; j < n_; ++j)
+                walkStep_[j] = (side == 0 ? span : -span) * walkDelta_[j];
+            const double t = certificate_->reach(*front[side], walkStep_.data());
+            if (t >= 1.0)
+            {
+                ++statistics_.certifiedMotions;
+                return true;
+            }
+            (side == 0 ? low : high) += (side == 0 ? t : -t) * span;
+            front[side] = nullptr;
+            if (t * span * length < options_.walkMinimum)
+                open[side] = false;
+        }
+        advance(p, walkDelta_.data(), low, walkState_.data());
+        advance(p, walkDelta_.data(), high, walkStep_.data());
+        return motionValid(walkState_.data(), walkStep_.data());
+    }
+
+    const ClearanceReport &GuideTree::query(const double *q, ClearanceReport &out)
+    {
+        ++statistics_.distanceQueries;
+        // A node this near the world grows by checked steps: the rest of its report would go unused.
+        const double stopBelow = options_.criticalDistance;
+        if (checker_)
+            checker_->computeClearance(q, out, stopBelow);
+        else
+        {
+            map_.fromVector(q, a_);
+            provider_->computeClearance(a_, out, stopBelow);
+        }
+        return out;
+    }
+
+    const ClearanceReport *GuideTree::report(Tree &tree, std::size_t node)
+    {
+        if (!certificate_)
+            return nullptr;
+        if (tree.reportOf[node] == kNone)
+        {
+            tree.reportOf[node] = tree.reports.size();
+            tree.reports.emplace_back();
+            query(tree.node(node), tree.reports.back());
+        }
+        return &tree.reports[tree.reportOf[node]];
+    }
+
+    bool GuideTree::bursAt(const ClearanceReport *r) const
+    {
+        return r && !r->stoppedEarly && r->clearance > options_.criticalDistance;
+    }
+
+    std::size_t GuideTree::addNode(Tree &tree, const double *q, std::size_t parent, bool certified)
+    {
+        tree.nodes.insert(tree.nodes.end(), q, q + n_);
+        tree.parent.push_back(parent);
+        tree.certified.push_back(certified ? 1 : 0);
+        tree.reportOf.push_back(kNone);
+        const std::size_t id = tree.size() - 1;
+        tree.nearest.add(id);
+        ++statistics_.nodes;
+        return id;
+    }
+
+    GuideTree::Extend GuideTree::checkedStep(Tree &tree, std::size_t near, const double *target, std::size_t &added)
+    {
+        const double d = distance(tree.node(near), target);
+        const bool reaches = d <= range_;
+        if (reaches)
+            std::copy(target, target + n_, step_.begin());
+        else
+        {
+            difference(tree.node(near), target, delta_.data());
+            advance(tree.node(near), delta_.data(), range_ / d, step_.data());
+        }
+        ++statistics_.checkedSteps;
+        const bool valid =
+            certificate_ && options_.walkSteps
+                ? segmentFree(tree.node(near), report(tree, near), true, step_.data(), nullptr, options_.walkSteps > 1)
+                : motionValid(tree.node(near), step_.data());
+        if (!valid)
+            return Extend::Trapped;
+        added = addNode(tree, step_.data(), near, false);
+        return reaches ? Extend::Reached : Extend::Advanced;
+    }
+
+    GuideTree::Extend GuideTree::spineStep(Tree &tree, std::size_t node, const ClearanceReport &r,
+                                           const double *target, double limit, bool complete, std::size_t &added)
+    {
+        difference(tree.node(node), target, delta_.data());
+        const double length = std::sqrt(std::inner_product(delta_.begin(), delta_.end(), delta_.begin(), 0.0));
+        const bool whole = length <= limit;
+        if (!whole)
+            for (double &d : delta_)
+                d *= limit / length;
+        const double t = certificate_->reach(r, delta_.data());
+        if (t >= 1.0)
+        {
+            advance(tree.node(node), delta_.data(), 1.0, end_.data());
+            added = addNode(tree, end_.data(), node, true);
+            ++statistics_.spines;
+            statistics_.spineLength += std::min(length, limit);
+            return whole ? Extend::Reached : Extend::Advanced;
+        }
+        if (complete)
+        {
+            // RRT-Connect's step, of which the spine certified the first part: only the rest is checked.
+            advance(tree.node(node), delta_.data(), t, step_.data());
+            advance(tree.node(node), delta_.data(), 1.0, end_.data());
+            ++statistics_.checkedSteps;
+            if (motionValid(step_.data(), end_.data()))
+            {
+                added = addNode(tree, end_.data(), node, false);
+                return whole ? Extend::Reached : Extend::Advanced;
+            }
+        }
+        if (t * std::min(length, limit) < minimumStep_)
+            return Extend::Trapped;
+        advance(tree.node(node), delta_.data(), t, step_.data());
+        added = addNode(tree, step_.data(), node, true);
+        ++statistics_.spines;
+        statistics_.spineLength += t * std::min(length, limit);
+        return Extend::Advanced;
+    }
+
+    GuideTree::Extend GuideTree::grow(Tree &tree, const double *target, std::size_t &added)
+    {
+        tree.query = target;
+        const std::size_t near = tree.nearest.nearest(kQuery);
+        const ClearanceReport *r = report(tree, near);
+        if (!bursAt(r))
+            return checkedStep(tree, near, target, added);
+
+        // A bur: the first spine aims at the sample (the Voronoi bias of RRT's extension), the others at random
+        // states; every target is brought within spineReach. One distance query certifies them all.
+        ++statistics_.burCount;
+        const bool complete = options_.completeSteps;
+        Extend result = spineStep(tree, near, *r, target, complete ? range_ : options_.spineReach, complete, added);
+        for (unsigned int s = 1; s < options_.spines; ++s)
+        {
+            sampleState(target_.data());
+            std::size_t node = 0;
+            if (spineStep(tree, near, *r, target_.data(), options_.spineReach, false, node) != Extend::Trapped &&
+                result == Extend::Trapped)
+            {
+                added = node;
+                result = Extend::Advanced;
+            }
+        }
+        return result;
+    }
+
+    GuideTree::Extend GuideTree::connect(Tree &tree, const double *target, std::size_t &reached,
+                                         const std::function<bool()> &stop)
+    {
+        std::copy(target, target + n_, query_.begin());
+        if (!certificate_)
+        {
+            // RRT-Connect's connect: extend from the nearest node until the target is reached or the tree stuck.
+            Extend result;
+            do
+            {
+                tree.query = query_.data();
+                const std::size_t near = tree.nearest.nearest(kQuery);
+                result = checkedStep(tree, near, query_.data(), reached);
+            } while (result == Extend::Advanced && !stop());
+            return result;
+        }
+
+        tree.query = query_.data();
+        std::size_t node = tree.nearest.nearest(kQuery);
+        const bool complete = options_.completeSteps;
+        for (unsigned int steps = 0; steps < options_.connectSteps && !stop(); ++steps)
+        {
+            const ClearanceReport *r = report(tree, node);
+            const Extend result =
+                bursAt(r) ? spineStep(tree, node, *r, query_.data(),
+                                      complete ? range_ : std::numeric_limits<double>::infinity(), complete, reached)
+                          : checkedStep(tree, node, query_.data(), reached);
+            if (result != Extend::Advanced)
+                return result;
+            node = reached;
+        }
+        return Extend::Advanced;
+    }
+
+    std::vector<std::vector<double>> GuideTree::join(const Tree &fromStart, std::size_t a, const Tree &fromGoal,
+                                                     std::size_t b)
+    {
+        // Node a of the start tree and node b of the goal tree are the same state.
+        std::vector<std::vector<double>> path;
+        certifiedEdges_.clear();
+        for (std::size_t i = a; i != kNone; i = fromStart.parent[i])
+        {
+            path.emplace_back(fromStart.node(i), fromStart.node(i) + n_);
+            if (fromStart.parent[i] != kNone)
+                certifiedEdges_.push_back(fromStart.certified[i]);
+        }
+        std::reverse(path.begin(), path.end());
+        std::reverse(certifiedEdges_.begin(), certifiedEdges_.end());
+        for (std::size_t i = b; fromGoal.parent[i] != kNone; i = fromGoal.parent[i])
+        {
+            const std::size_t next = fromGoal.parent[i];
+            path.emplace_back(fromGoal.node(next), fromGoal.node(next) + n_);
+            certifiedEdges_.push_back(fromGoal.certified[i]);
+        }
+        return path;
+    }
+
+    std::vector<std::vector<double>> GuideTree::solve(const std::vector<double> &start,
+                                                      const std::vector<double> &goal,
+                                                      const std::function<bool()> &stop)
+    {
+        statistics_ = Statistics();
+        statistics_.burs = certificate_ != nullptr;
+        rawPath_.clear();
+        certifiedEdges_.clear();
+        std::unique_ptr<Tree> fromStart(new Tree{n_, {}, {}, {}, {}, {}, {}, nullptr});
+        std::unique_ptr<Tree> fromGoal(new Tree{n_, {}, {}, {}, {}, {}, {}, nullptr});
+        for (Tree *tree : {fromStart.get(), fromGoal.get()})
+            tree->nearest.setDistanceFunction(
+                [this, tree](const std::size_t &p, const std::size_t &q)
+                { return distance(tree->node(p), tree->node(q)); });
+        addNode(*fromStart, start.data(), kNone, false);
+        addNode(*fromGoal, goal.data(), kNone, false);
+
+        std::vector<std::vector<double>> path;
+        if (certificate_)
+        {
+            // The goal is the goal tree's first new node: the start tree connects to it by spines.
+            std::size_t reached = 0;
+            if (connect(*fromStart, goal.data(), reached, stop) == Extend::Reached)
+                path = join(*fromStart, reached, *fromGoal, 0);
+        }
+        else if (motionValid(start.data(), goal.data()))
+        {
+            path = {start, goal};
+            certifiedEdges_ = {0};
+        }
+
+        Tree *grown = fromStart.get(), *other = fromGoal.get();
+        for (std::size_t iteration = 0; path.empty() && iteration < options_.maxIterations && !stop(); ++iteration)
+        {
+            ++statistics_.iterations;
+            sampleState(sample_.data());
+            std::size_t added = 0;
+            if (grow(*grown, sample_.data(), added) != Extend::Trapped)
+            {
+                const std::vector<double> reachedState(grown->node(added), grown->node(added) + n_);
+                std::size_t joined = 0;
+                if (connect(*other, reachedState.data(), joined, stop) == Extend::Reached)
+                    path = grown == fromStart.get() ? join(*fromStart, added, *fromGoal, joined)
+                                                    : join(*fromStart, joined, *fromGoal, added);
+            }
+            std::swap(grown, other);
+        }
+        rawPath_ = path;
+        shortcut(path, stop);
+        return path;
+    }
+
+    void GuideTree::shortcut(std::vector<std::vector<double>> &path, const std::function<bool()> &stop)
+    {
+        pathReports_.assign(certificate_ ? path.size() : 0, ClearanceReport());
+        pathReportReady_.assign(pathReports_.size(), 0);
+        const auto reportAt = [&](std::size_t i) -> const ClearanceReport &
+        {
+            if (!pathReportReady_[i])
+            {
+                query(path[i].data(), pathReports_[i]);
+                pathReportReady_[i] = 1;
+            }
+            return pathReports_[i];
+        };
+        // A shortcut between the same two waypoints is the same motion: once blocked, it stays blocked. The
+        // waypoints keep the numbers they had in the unshortened path.
+        std::vector<std::size_t> number(path.size());
+        std::iota(number.begin(), number.end(), std::size_t(0));
+        std::unordered_set<std::uint64_t> blocked;
+        // stop is polled between attempts: the motion checks of long segments add up to tens of milliseconds,
+        // and a stop request must not wait for them.
+        for (unsigned int k = 0; k < options_.shortcutAttempts && path.size() > 2 && !stop(); ++k)
+        {
+            std::uniform_int_distribution<std::size_t> pick(0, path.size() - 1);
+            std::size_t i = pick(rng_), j = pick(rng_);
+            if (i > j)
+                std::swap(i, j);
+            if (j < i + 2)
+                continue;
+            const std::uint64_t pair = std::uint64_t(number[i]) << 32 | std::uint64_t(number[j]);
+            if (blocked.count(pair))
+                continue;
+            bool valid;
+            if (!certificate_)
+                valid = motionValid(path[i].data(), path[j].data());
+            else
+            {
+                valid = segmentFree(path[i].data(), &reportAt(i), true, path[j].data(), &reportAt(j), true);
+            }
+            if (!valid)
+                blocked.insert(pair);
+            else
+            {
+                const auto first = std::ptrdiff_t(i) + 1, last = std::ptrdiff_t(j);
+                path.erase(path.begin() + first, path.begin() + last);
+                number.erase(number.begin() + first, number.begin() + last);
+                if (certificate_)
+                {
+                    pathReports_.erase(pathReports_.begin() + first, pathReports_.begin() + last);
+                    pathReportReady_.erase(pathReportReady_.begin() + first, pathReportReady_.begin() + last);
+                }
+            }
+        }
+    }
+
+    std::vector<std::vector<double>> findGuidePath(const ob::SpaceInformationPtr &si, const JointVectorMap &map,
+                                                   const std::vector<double> &start, const std::vector<double> &goal,
+                                                   std::uint32_t seed, const std::function<bool()> &stop,
+                                                   std::size_t maxExtensions)
+    {
+        GuideTree::Options options;
+        options.maxIterations = maxExtensions;
+        GuideTree tree(si, map, seed, options);
+        return tree.solve(start, goal, stop);
+    }
+}  // namespace burstar
