@@ -12,6 +12,8 @@
 
 #include "burstar/planners/bur_arastar.h"
 #include "burstar/planners/lattice_arastar.h"
+#include "burstar/search/arastar.h"
+#include "burstar/search/bur_primitives.h"
 #include "burstar/search/experience.h"
 #include "burstar/search/guide_tree.h"
 #include "burstar/search/spine_certificate.h"
@@ -161,6 +163,48 @@ TEST_F(GuideTest, TheChainsCouplingIsWhatTheRobotModelSays)
     EXPECT_EQ(cyclic.reach(report, delta.data()), 0.0);
 }
 
+TEST_F(GuideTest, TheTravelBoundIsTheDerivedPolynomial)
+{
+    // Three joints, a chain: revolute, prismatic, revolute. R = (3, 1, 2), a = |delta| = (1, 2, 0.5). A[i][j] = a_j
+    // where j is distal to i; the prismatic joint's row is zero. A R = (a1 R1 + a2 R2, 0, 0) = (3, 0, 0) and
+    // A^2 R = 0, so B(t) = t a.R + t^2 / 2 a.(A R) = 6 t + 1.5 t^2.
+    burstar::JointCoupling coupling{3, {0, 1, 1, 0, 0, 0, 0, 0, 0}};
+    burstar::SpineCertificate certificate(coupling);
+    ASSERT_TRUE(certificate.usable());
+    burstar::ClearanceReport report;
+    report.clearance = 4.0;
+    report.jointRadii = {3.0, 1.0, 2.0};
+    const std::vector<double> delta{1.0, -2.0, 0.5};
+    for (const double t : {0.1, 0.5, 1.0})
+        EXPECT_NEAR(certificate.displacementBound(report, delta.data(), t), 6.0 * t + 1.5 * t * t, 1e-12);
+    // 6 t + 1.5 t^2 = 4: t = (-6 + sqrt(36 + 24)) / 3.
+    const double root = (-6.0 + std::sqrt(60.0)) / 3.0;
+    const double t = certificate.reach(report, delta.data(), 0.0);
+    EXPECT_LT(t, root);
+    EXPECT_NEAR(t, root, 1e-9);
+
+    // A longer chain of revolute joints, every one distal to those before: R = (1, 1, 1, 1), a = 1 each.
+    // A^m R counts the paths of m steps up the chain: (A R) = (3, 2, 1, 0), (A^2 R) = (3, 1, 0, 0),
+    // (A^3 R) = (1, 0, 0, 0). B(1) = 4 + 6 / 2 + 4 / 6 + 1 / 24.
+    burstar::JointCoupling chain{4, {0, 1, 1, 1, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0, 0, 0}};
+    burstar::SpineCertificate four(chain);
+    report.jointRadii = {1.0, 1.0, 1.0, 1.0};
+    const std::vector<double> ones(4, 1.0);
+    EXPECT_NEAR(four.displacementBound(report, ones.data(), 1.0), 4.0 + 3.0 + 4.0 / 6.0 + 1.0 / 24.0, 1e-12);
+
+    // Self-collision levels: self clearances (inf, 0.5, 0.2, 0.5). Joint j travels w_j(t) = a_j * integral of D_j:
+    // w = (t + 3 t^2/2 + t^3/2 + t^4/24, t + t^2 + t^3/6, t + t^2/2, t). Levels: 0.2: w_2 < 0.2; 0.5: w_1 + w_2 + w_3
+    // < 0.5. The world is far (clearance 100).
+    report.clearance = 100.0;
+    report.selfClearance = {std::numeric_limits<double>::infinity(), 0.5, 0.2, 0.5};
+    const auto w1 = [](double x) { return x + x * x + x * x * x / 6.0; };
+    const auto w2 = [](double x) { return x + x * x / 2.0; };
+    const double level5 = four.reach(report, ones.data(), 0.0);
+    EXPECT_LT(w1(level5) + w2(level5) + level5, 0.5);
+    EXPECT_GT(w1(level5 * (1 + 1e-6)) + w2(level5 * (1 + 1e-6)) + level5 * (1 + 1e-6), 0.5);
+    EXPECT_LT(w2(level5), 0.2);
+}
+
 TEST_F(GuideTest, TravelBoundHoldsForEveryRobotPointAndTheFirstOrderSumDoesNot)
 {
     // Along q + s * delta no robot point may travel farther than B(t), which bounds the integral of its speed (and
@@ -267,6 +311,26 @@ TEST_F(GuideTest, EveryCertifiedMotionIsFreeWhenCheckedDensely)
             worldOnly.selfClearance.clear();
             selfLimited += certificate.reach(worldOnly, delta.data()) > wholeT * (1.0 + 1e-9) ? 1 : 0;
         }
+        // States near self-contact and far from the world, where the self-collision bound decides.
+        int nearSelf = 0;
+        for (int attempt = 0; attempt < 200000 && nearSelf < 100 && !report.selfClearance.empty(); ++attempt)
+        {
+            const std::vector<double> q = randomState(map, rng);
+            if (!problem.checker->computeClearance(q.data(), report) || report.selfClearance.empty())
+                continue;
+            const double self = *std::min_element(report.selfClearance.begin(), report.selfClearance.end());
+            if (!(self < 0.02 && report.clearance > 0.1))
+                continue;
+            ++nearSelf;
+            const std::vector<double> target = randomState(map, rng);
+            std::vector<double> delta(q.size());
+            for (std::size_t j = 0; j < q.size(); ++j)
+                delta[j] = target[j] - q[j];
+            const double t = certificate.reach(report, delta.data());
+            ASSERT_TRUE(denselyFree(*problem.checker, q, delta, t)) << "near self-contact, t = " << t;
+        }
+        if (name.rfind("Panda", 0) == 0)
+            EXPECT_EQ(nearSelf, 100);
         EXPECT_GT(long_, 30) << "too few long certified motions: the test proves little";
         if (name != "2-DoF HARD")  // two links: the profile seldom changes the reach
             EXPECT_GT(linkProfileLonger, 0);
@@ -545,4 +609,61 @@ TEST_F(GuideTest, AFoundGuideIsAlwaysASolution)
             if (publish && repair == 0.0)
                 EXPECT_EQ(planner->expansions(), 0u);
         }
+}
+
+TEST_F(GuideTest, TheSearchFollowsAGuideThatLeavesTheCageAndComesBack)
+{
+    // tests/data/guide/cage_near_12.yaml: issue 9's guide tree (the checked RRT-Connect, seed 1) leaves the cage and
+    // comes back in, 2.2 rad from its own start with 4.9 rad to go. Weighted only against the goal, the experience
+    // heuristic preferred that cut from the start (h 17.9 < the guide's 20.4), and the search filled the pocket in
+    // the cage's shadow: 113,570 expansions in 8 s without the goal. Weighted against every later waypoint, the
+    // guide is the estimate from each of its waypoints, and the search follows it.
+    auto problem = burstar::loadPlanningProblem(
+        burstar_test::configsDir() + "robots/panda/panda_spherized.urdf",
+        burstar_test::configsDir() + "robots/panda/panda.srdf",
+        burstar_test::configsDir() + "scenarios/mbm_panda/cage_panda/scene0001.yaml",
+        std::string(BURSTAR_SOURCE_DIR) + "/tests/data/guide/cage_near_12.yaml");
+    const auto si = problem.setup->getSpaceInformation();
+    si->setup();
+    const auto &map = problem.checker->jointMap();
+    burstar::GuideTree::Options checkedOnly;
+    checkedOnly.useBurs = false;
+    burstar::GuideTree tree(si, map, 1, checkedOnly);
+    const auto guide = tree.solve(problem.start, problem.goal, [] { return false; });
+    ASSERT_EQ(guide.size(), 10u) << "not issue 9's guide: the test would prove nothing";
+
+    burstar::BurPrimitives burs(si, *problem.checker, map, {});
+    burstar::JointLatticeGraph graph(si, map, burs);
+    burstar::JointLatticeGraph::Options options;
+    options.resolution = 8.0 * M_PI / 180.0;
+    graph.reset(problem.start.data(), {problem.goal}, options);
+    const auto dense = burstar::densifyPath(graph, guide, options.resolution);
+    std::vector<double> remaining(dense.size(), 0.0);
+    for (std::size_t i = dense.size() - 1; i-- > 0;)
+        remaining[i] = remaining[i + 1] + graph.distance(dense[i].data(), dense[i + 1].data());
+    double goalOnly = 5.0;  // the weight of the rule before issue 15
+    for (std::size_t i = 0; i + 1 < dense.size(); ++i)
+    {
+        const double straight = graph.distance(dense[i].data(), dense.back().data());
+        if (straight > options.resolution)
+            goalOnly = std::max(goalOnly, 1.25 * remaining[i] / straight);
+    }
+    double cut = std::numeric_limits<double>::infinity();
+    for (const auto &w : dense)
+        cut = std::min(cut, goalOnly * graph.distance(dense.front().data(), w.data()) +
+                                remaining[std::size_t(&w - dense.data())]);
+    ASSERT_LT(cut, remaining.front() - 1.0) << "the goal-only weight would not have cut: no regression to pin";
+
+    const auto firstWaypoint = burstar::StateId(graph.stateCount());
+    graph.setGuide(dense, 2.0 * options.resolution);
+    burstar::ExperienceHeuristic heuristic(graph, dense, 5.0, options.resolution);
+    EXPECT_NEAR(heuristic.costToGo(graph.startState()), remaining.front(), 1e-9);
+    for (std::size_t i = 1; i + 1 < dense.size(); ++i)
+        ASSERT_NEAR(heuristic.costToGo(firstWaypoint + burstar::StateId(i - 1)), remaining[i], 1e-9) << i;
+
+    burstar::ARAStar search(graph, heuristic);
+    search.reset({});
+    const auto outcome = search.search([&] { return search.expansions() >= 20000; });
+    ASSERT_EQ(outcome, burstar::ARAStar::Outcome::Solved);
+    EXPECT_LT(search.expansions(), 1000u);
 }

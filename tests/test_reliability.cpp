@@ -66,7 +66,8 @@ namespace
     /// The JSON of `burstar plan` without its one measured time.
     std::string withoutTimes(const std::string &json)
     {
-        return std::regex_replace(json, std::regex("\"first_solution_time\": [^,\\n]*"), "\"first_solution_time\": T");
+        return std::regex_replace(json, std::regex("\"(first_solution|guide|search_solution)_time\": [^,\\n]*"),
+                                  "\"$1_time\": T");
     }
 
     /// What a planner's solve gives that must not depend on anything but its input.

@@ -34,6 +34,7 @@ namespace burstar::cli
             "Solves one planning problem and prints a JSON object:\n"
             "  {\"planner\", \"status\", \"solved\", \"first_solution_time\", \"first_solution_expansions\",\n"
             "   \"final_expansions\", \"final_epsilon\", \"state_checks\", \"distance_queries\",\n"
+            "   ARA* planners only: \"guide_time\", \"search_solution_time\", \"search_solution_expansions\";\n"
             "   BurARAstar only: \"bur_spine_moves\", \"bur_spine_cells\", \"bur_fallback_moves\",\n"
             "   \"bur_layer_evaluations\", \"bur_layered_spines\", \"bur_layer_cells\";\n"
             "   \"path_length\", \"path\": [[q...], ...]}\n"
@@ -240,6 +241,21 @@ namespace burstar::cli
             json.value(arastar->currentEpsilon());
         else
             json.null();
+        // With the experience heuristic the first solution is the guide path; the search's own comes after it.
+        if (arastar)
+        {
+            json.member("guide_time", arastar->guidePathTime());
+            json.key("search_solution_time");
+            if (arastar->searchSolutionTime() >= 0.0)
+                json.value(arastar->searchSolutionTime());
+            else
+                json.null();
+            json.key("search_solution_expansions");
+            if (arastar->searchSolutionTime() >= 0.0)
+                json.value(static_cast<unsigned long long>(arastar->searchSolutionExpansions()));
+            else
+                json.null();
+        }
         json.member("state_checks", static_cast<unsigned long long>(problem.checker->collisionChecks()));
         json.member("distance_queries", static_cast<unsigned long long>(problem.checker->distanceQueries()));
         // BurARAstar's successor counts: spine moves, their cells, the generalized layers.

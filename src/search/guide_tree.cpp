@@ -53,7 +53,6 @@ namespace burstar
       , target_(n_)
       , delta_(n_)
       , step_(n_)
-      , end_(n_)
       , query_(n_)
       , walkDelta_(n_)
       , walkState_(n_)
@@ -231,18 +230,14 @@ namespace burstar
             advance(tree.node(near), delta_.data(), range_ / d, step_.data());
         }
         ++statistics_.checkedSteps;
-        const bool valid =
-            certificate_ && options_.walkSteps
-                ? segmentFree(tree.node(near), report(tree, near), true, step_.data(), nullptr, options_.walkSteps > 1)
-                : motionValid(tree.node(near), step_.data());
-        if (!valid)
+        if (!motionValid(tree.node(near), step_.data()))
             return Extend::Trapped;
         added = addNode(tree, step_.data(), near, false);
         return reaches ? Extend::Reached : Extend::Advanced;
     }
 
     GuideTree::Extend GuideTree::spineStep(Tree &tree, std::size_t node, const ClearanceReport &r,
-                                           const double *target, double limit, bool complete, std::size_t &added)
+                                           const double *target, double limit, std::size_t &added)
     {
         difference(tree.node(node), target, delta_.data());
         const double length = std::sqrt(std::inner_product(delta_.begin(), delta_.end(), delta_.begin(), 0.0));
@@ -250,34 +245,15 @@ namespace burstar
         if (!whole)
             for (double &d : delta_)
                 d *= limit / length;
+        const double reach = std::min(length, limit);
         const double t = certificate_->reach(r, delta_.data());
-        if (t >= 1.0)
-        {
-            advance(tree.node(node), delta_.data(), 1.0, end_.data());
-            added = addNode(tree, end_.data(), node, true);
-            ++statistics_.spines;
-            statistics_.spineLength += std::min(length, limit);
-            return whole ? Extend::Reached : Extend::Advanced;
-        }
-        if (complete)
-        {
-            // RRT-Connect's step, of which the spine certified the first part: only the rest is checked.
-            advance(tree.node(node), delta_.data(), t, step_.data());
-            advance(tree.node(node), delta_.data(), 1.0, end_.data());
-            ++statistics_.checkedSteps;
-            if (motionValid(step_.data(), end_.data()))
-            {
-                added = addNode(tree, end_.data(), node, false);
-                return whole ? Extend::Reached : Extend::Advanced;
-            }
-        }
-        if (t * std::min(length, limit) < minimumStep_)
+        if (t * reach < minimumStep_ && t < 1.0)
             return Extend::Trapped;
-        advance(tree.node(node), delta_.data(), t, step_.data());
+        advance(tree.node(node), delta_.data(), std::min(t, 1.0), step_.data());
         added = addNode(tree, step_.data(), node, true);
         ++statistics_.spines;
-        statistics_.spineLength += t * std::min(length, limit);
-        return Extend::Advanced;
+        statistics_.spineLength += std::min(t, 1.0) * reach;
+        return t >= 1.0 && whole ? Extend::Reached : Extend::Advanced;
     }
 
     GuideTree::Extend GuideTree::grow(Tree &tree, const double *target, std::size_t &added)
@@ -291,13 +267,12 @@ namespace burstar
         // A bur: the first spine aims at the sample (the Voronoi bias of RRT's extension), the others at random
         // states; every target is brought within spineReach. One distance query certifies them all.
         ++statistics_.burCount;
-        const bool complete = options_.completeSteps;
-        Extend result = spineStep(tree, near, *r, target, complete ? range_ : options_.spineReach, complete, added);
+        Extend result = spineStep(tree, near, *r, target, options_.spineReach, added);
         for (unsigned int s = 1; s < options_.spines; ++s)
         {
             sampleState(target_.data());
             std::size_t node = 0;
-            if (spineStep(tree, near, *r, target_.data(), options_.spineReach, false, node) != Extend::Trapped &&
+            if (spineStep(tree, near, *r, target_.data(), options_.spineReach, node) != Extend::Trapped &&
                 result == Extend::Trapped)
             {
                 added = node;
@@ -326,13 +301,11 @@ namespace burstar
 
         tree.query = query_.data();
         std::size_t node = tree.nearest.nearest(kQuery);
-        const bool complete = options_.completeSteps;
         for (unsigned int steps = 0; steps < options_.connectSteps && !stop(); ++steps)
         {
             const ClearanceReport *r = report(tree, node);
             const Extend result =
-                bursAt(r) ? spineStep(tree, node, *r, query_.data(),
-                                      complete ? range_ : std::numeric_limits<double>::infinity(), complete, reached)
+                bursAt(r) ? spineStep(tree, node, *r, query_.data(), std::numeric_limits<double>::infinity(), reached)
                           : checkedStep(tree, node, query_.data(), reached);
             if (result != Extend::Advanced)
                 return result;
@@ -347,18 +320,24 @@ namespace burstar
         // Node a of the start tree and node b of the goal tree are the same state.
         std::vector<std::vector<double>> path;
         certifiedEdges_.clear();
+        pathReports_.clear();
+        const auto reportOf = [](const Tree &tree, std::size_t node) -> const ClearanceReport *
+        { return tree.reportOf[node] == kNone ? nullptr : &tree.reports[tree.reportOf[node]]; };
         for (std::size_t i = a; i != kNone; i = fromStart.parent[i])
         {
             path.emplace_back(fromStart.node(i), fromStart.node(i) + n_);
+            pathReports_.push_back(reportOf(fromStart, i));
             if (fromStart.parent[i] != kNone)
                 certifiedEdges_.push_back(fromStart.certified[i]);
         }
         std::reverse(path.begin(), path.end());
+        std::reverse(pathReports_.begin(), pathReports_.end());
         std::reverse(certifiedEdges_.begin(), certifiedEdges_.end());
         for (std::size_t i = b; fromGoal.parent[i] != kNone; i = fromGoal.parent[i])
         {
             const std::size_t next = fromGoal.parent[i];
             path.emplace_back(fromGoal.node(next), fromGoal.node(next) + n_);
+            pathReports_.push_back(reportOf(fromGoal, next));
             certifiedEdges_.push_back(fromGoal.certified[i]);
         }
         return path;
@@ -393,6 +372,7 @@ namespace burstar
         {
             path = {start, goal};
             certifiedEdges_ = {0};
+            pathReports_.assign(2, nullptr);
         }
 
         Tree *grown = fromStart.get(), *other = fromGoal.get();
@@ -418,16 +398,17 @@ namespace burstar
 
     void GuideTree::shortcut(std::vector<std::vector<double>> &path, const std::function<bool()> &stop)
     {
-        pathReports_.assign(certificate_ ? path.size() : 0, ClearanceReport());
-        pathReportReady_.assign(pathReports_.size(), 0);
+        // The waypoints' reports: the trees' where they queried the node, else queried on first use.
+        pathReports_.resize(path.size(), nullptr);
+        std::deque<ClearanceReport> queried;
         const auto reportAt = [&](std::size_t i) -> const ClearanceReport &
         {
-            if (!pathReportReady_[i])
+            if (!pathReports_[i])
             {
-                query(path[i].data(), pathReports_[i]);
-                pathReportReady_[i] = 1;
+                queried.emplace_back();
+                pathReports_[i] = &query(path[i].data(), queried.back());
             }
-            return pathReports_[i];
+            return *pathReports_[i];
         };
         // A shortcut between the same two waypoints is the same motion: once blocked, it stays blocked. The
         // waypoints keep the numbers they had in the unshortened path.
@@ -461,11 +442,7 @@ namespace burstar
                 const auto first = std::ptrdiff_t(i) + 1, last = std::ptrdiff_t(j);
                 path.erase(path.begin() + first, path.begin() + last);
                 number.erase(number.begin() + first, number.begin() + last);
-                if (certificate_)
-                {
-                    pathReports_.erase(pathReports_.begin() + first, pathReports_.begin() + last);
-                    pathReportReady_.erase(pathReportReady_.begin() + first, pathReportReady_.begin() + last);
-                }
+                pathReports_.erase(pathReports_.begin() + first, pathReports_.begin() + last);
             }
         }
     }

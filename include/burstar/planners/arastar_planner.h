@@ -82,6 +82,8 @@ namespace burstar
         std::uint64_t firstSolutionExpansions() const { return firstSolutionExpansions_; }
         double searchSolutionTime() const { return searchSolutionTime_; }
         std::uint64_t searchSolutionExpansions() const { return searchSolutionExpansions_; }
+        /// Seconds the last guide path took (0 without the experience heuristic).
+        double guidePathTime() const { return guideTime_; }
         /// The guide's figures: distance queries, spines, nodes (GuideTree::Statistics).
         const GuideTree::Statistics &guideStatistics() const { return guideStatistics_; }
         std::uint64_t expansions() const { return expansions_.load(); }

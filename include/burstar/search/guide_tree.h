@@ -36,19 +36,15 @@ namespace burstar
             double criticalDistance{0.03};  ///< d_crit [m]: nodes nearer the world grow by checked steps
             unsigned int spines{7};         ///< spines per bur
             double spineReach{3.141592653589793};  ///< a spine's target lies at most this far (rad)
-            unsigned int connectSteps{50};  ///< spines in one connect attempt (checked steps are not limited)
+            /// Extensions in one connect attempt where burs are grown (RRT-Connect's checked connect has no limit).
+            unsigned int connectSteps{50};
             std::size_t maxIterations{200000};
             unsigned int shortcutAttempts{100};
             bool useBurs{true};  ///< false: the checked RRT-Connect tree even where burs could be grown
-            /// A spine towards the sample or the other tree that stops short is completed, where free, by the
-            /// checked rest of RRT-Connect's step (only the part beyond the spine is checked).
-            bool completeSteps{false};
             /// Certifying a motion by spines from both ends: at most this many further spines (each a distance
             /// query) per end, and none once a spine was shorter than walkMinimum (rad).
             unsigned int walkSpines{4};
             double walkMinimum{0.035};
-            /// Checked steps walked by spines: 0 no, 1 from the node, 2 from both ends.
-            unsigned int walkSteps{0};
         };
 
         struct Statistics
@@ -59,7 +55,7 @@ namespace burstar
             std::size_t distanceQueries{0};
             std::size_t burCount{0};
             std::size_t spines{0};  ///< certified spines added as edges
-            double spineLength{0.0};  ///< their total length (rad) where they stopped short
+            double spineLength{0.0};  ///< their total length (rad)
             std::size_t checkedSteps{0};
             std::size_t certifiedMotions{0};  ///< motions found free by spines alone, without a motion check
         };
@@ -109,9 +105,9 @@ namespace burstar
         Extend checkedStep(Tree &tree, std::size_t near, const double *target, std::size_t &added);
         // Grows the tree towards target; added is the node the other tree should connect to.
         Extend grow(Tree &tree, const double *target, std::size_t &added);
-        // The spine from node towards target, at most limit far; complete: the rest of the way checked.
+        // The spine from node towards target (brought within limit), as far as r certifies it.
         Extend spineStep(Tree &tree, std::size_t node, const ClearanceReport &r, const double *target, double limit,
-                         bool complete, std::size_t &added);
+                         std::size_t &added);
         Extend connect(Tree &tree, const double *target, std::size_t &reached, const std::function<bool()> &stop);
         std::vector<std::vector<double>> join(const Tree &fromStart, std::size_t a, const Tree &fromGoal,
                                               std::size_t b);
@@ -129,12 +125,11 @@ namespace burstar
         ompl::base::State *b_;
         double range_;
         double minimumStep_;
-        std::vector<double> sample_, target_, delta_, step_, end_, query_;
+        std::vector<double> sample_, target_, delta_, step_, query_;
         std::vector<double> walkDelta_, walkState_, walkStep_;
         ClearanceReport walkReport_[2];
         ClearanceReport scratchReport_;
-        std::vector<ClearanceReport> pathReports_;  ///< per waypoint of the path being shortened
-        std::vector<char> pathReportReady_;
+        std::vector<const ClearanceReport *> pathReports_;  ///< per waypoint of the path: its report, if queried
         std::vector<char> certifiedEdges_;
         std::vector<std::vector<double>> rawPath_;
         Statistics statistics_;
