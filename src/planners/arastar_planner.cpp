@@ -283,12 +283,11 @@ namespace burstar
             };
         }
 
-        const std::vector<double> startValues = map_->toVector(start);
+        startValues_ = map_->toVector(start);
+        targets_ = std::move(targets);
+        inRegion_ = std::move(inRegion);
         // Made here rather than in setup() so that parameters changed between solves take effect.
         generator_ = makeSuccessorGenerator();
-        graph_ = std::make_unique<JointLatticeGraph>(si_, *map_, *generator_);
-        graph_->reset(startValues.data(), targets, graphOptions_, std::move(inRegion));
-        heuristic_.reset();
         guideTime_ = 0.0;
         guideWaypoints_ = 0;
         experienceWeightUsed_ = 0.0;
@@ -301,24 +300,32 @@ namespace burstar
             const double limit = std::min(planningTime_, guideTimeLimit_);
             const auto stop = [&] { return ptc() || secondsSince(started) >= limit; };
             GuideTree tree(si_, *map_, seed_, GuideTree::Options());
-            guide_ = tree.solve(startValues, targets.front(), stop);
+            guide_ = tree.solve(startValues_, targets_.front(), stop);
             guideStatistics_ = tree.statistics();
-            const auto &guide = guide_;
             guideTime_ = secondsSince(started);
-            if (guide.empty())
+            if (guide_.empty())
                 OMPL_WARN("%s: no guide path found in %.3f s: using the joint-distance heuristic",
                           getName().c_str(), guideTime_);
-            else
-            {
-                const auto dense = densifyPath(*graph_, guide, graphOptions_.resolution);
-                graph_->setGuide(dense, 2.0 * graphOptions_.resolution);
-                auto experience = std::make_unique<ExperienceHeuristic>(*graph_, dense, experienceWeight_,
-                                                                        graphOptions_.resolution);
-                guideWaypoints_ = experience->waypoints();
-                experienceWeightUsed_ = experience->weight();
-                experienceActive_ = true;
-                heuristic_ = std::move(experience);
-            }
+        }
+        searchStarted_ = true;
+        return ob::PlannerStatus::UNKNOWN;
+    }
+
+    void ARAStarPlanner::buildSearch()
+    {
+        graph_ = std::make_unique<JointLatticeGraph>(si_, *map_, *generator_);
+        graph_->reset(startValues_.data(), targets_, graphOptions_, inRegion_);
+        heuristic_.reset();
+        if (!guide_.empty())
+        {
+            const auto dense = densifyPath(*graph_, guide_, graphOptions_.resolution);
+            graph_->setGuide(dense, 2.0 * graphOptions_.resolution);
+            auto experience = std::make_unique<ExperienceHeuristic>(*graph_, dense, experienceWeight_,
+                                                                    graphOptions_.resolution);
+            guideWaypoints_ = experience->waypoints();
+            experienceWeightUsed_ = experience->weight();
+            experienceActive_ = true;
+            heuristic_ = std::move(experience);
         }
         repairHeuristic_ = std::make_unique<JointDistanceHeuristic>(*graph_, heuristicScale_, truncateHeuristic_);
         if (!heuristic_)
@@ -326,12 +333,12 @@ namespace burstar
         search_ = std::make_unique<ARAStar>(*graph_, *heuristic_);
         search_->recordExpansions(recordExpansions_);
         search_->reset(searchOptions_);
-        searchStarted_ = true;
-        return ob::PlannerStatus::UNKNOWN;
     }
 
     void ARAStarPlanner::updateProgress()
     {
+        if (!search_)
+            return;
         epsilon_.store(search_->epsilon(), std::memory_order_relaxed);
         expansions_.store(search_->expansions(), std::memory_order_relaxed);
         iterations_.store(search_->iterations(), std::memory_order_relaxed);
@@ -399,7 +406,7 @@ namespace burstar
             if (status != ob::PlannerStatus::UNKNOWN)
                 return status;
         }
-        else if (search_->finished() || exhausted_)
+        else if (search_ && (search_->finished() || exhausted_))
             return publishedCost_ < kInf ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::TIMEOUT;
         if (publishGuide_ && !guide_.empty() && publishedCost_ == kInf)
         {
@@ -409,6 +416,14 @@ namespace burstar
             firstSolutionTime_ = secondsSince(started);
             firstSolutionExpansions_ = 0;
             if (repairTime_ == 0.0 || opt_->isSatisfied(ob::Cost(publishedCost_)))
+                return ob::PlannerStatus::EXACT_SOLUTION;
+        }
+        // The lattice, its heuristic and ARA* are made only once they are needed: a run that stops at the guide
+        // path never pays for them.
+        if (!search_)
+        {
+            buildSearch();
+            if (publishedCost_ < kInf && secondsSince(started) >= repairTime_)
                 return ob::PlannerStatus::EXACT_SOLUTION;
         }
 

@@ -112,7 +112,10 @@ namespace burstar
         void setGoalConnectionFirst(bool first) { graphOptions_.goalConnectionFirst = first; }
 
     private:
+        /// Start and goal targets, the successor generator and the guide path: what every run needs.
         ompl::base::PlannerStatus startSearch(const ompl::base::PlannerTerminationCondition &ptc);
+        /// The lattice graph, its heuristics and ARA*: made only for a run that searches.
+        void buildSearch();
         void publishSolution();
         void publishGuide();
         void publishPath(const std::shared_ptr<ompl::geometric::PathGeometric> &path, bool optimal);
@@ -149,6 +152,9 @@ namespace burstar
         std::unique_ptr<ARAStar> search_;
         ompl::base::OptimizationObjectivePtr opt_;
         bool searchStarted_{false};
+        std::vector<double> startValues_;
+        std::vector<std::vector<double>> targets_;
+        std::function<bool(const double *)> inRegion_;
         ompl::base::State *goalScratch_{nullptr};  ///< for goal-region tests of lattice states
         std::size_t latticeStates_{0};
 
