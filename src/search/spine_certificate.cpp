@@ -71,22 +71,28 @@ namespace burstar
     std::size_t SpineCertificate::polynomial(const double *radii, std::size_t stride, std::vector<double> &c,
                                              std::vector<double> *perJoint)
     {
+        // Only c[1 .. degree] (and perJoint's entries up to the degree) are written: nothing reads beyond.
         const std::size_t width = n_ + 2;
-        std::fill(c.begin(), c.end(), 0.0);
-        if (perJoint)
-            std::fill(perJoint->begin(), perJoint->end(), 0.0);
+        const double *a = a_.data();
+        double *v = v_.data(), *next = next_.data();
+        double *out = c.data();
+        double *joint = perJoint ? perJoint->data() : nullptr;
+        out[0] = 0.0;
         for (std::size_t i = 0; i < n_; ++i)
-            v_[i] = radii[i * stride];
+            v[i] = radii[i * stride];
         // v = A^m R; term m of the displacement bound is t^(m+1) / (m+1)! * a . v.
-        double factorial = 1.0;
+        double inverseFactorial = 1.0;
         std::size_t degree = 0;
         for (std::size_t m = 0; m <= n_; ++m)
         {
-            factorial *= double(m + 1);
-            c[m + 1] = std::inner_product(a_.begin(), a_.end(), v_.begin(), 0.0) / factorial;
-            if (perJoint)
+            inverseFactorial /= double(m + 1);
+            double dot = 0.0;
+            for (std::size_t i = 0; i < n_; ++i)
+                dot += a[i] * v[i];
+            out[m + 1] = dot * inverseFactorial;
+            if (joint)
                 for (std::size_t j = 0; j < n_; ++j)
-                    (*perJoint)[j * width + m + 1] = v_[j] / factorial;
+                    joint[j * width + m + 1] = v[j] * inverseFactorial;
             degree = m + 1;
             bool zero = true;
             if (chain_)
@@ -94,9 +100,9 @@ namespace burstar
                 double suffix = 0.0;  // sum of a_j v_j over the joints beyond i
                 for (std::size_t i = n_; i-- > 0;)
                 {
-                    next_[i] = rowUsed_[i] ? suffix : 0.0;
-                    zero = zero && next_[i] == 0.0;
-                    suffix += a_[i] * v_[i];
+                    next[i] = rowUsed_[i] ? suffix : 0.0;
+                    zero = zero && next[i] == 0.0;
+                    suffix += a[i] * v[i];
                 }
             }
             else
@@ -106,13 +112,13 @@ namespace burstar
                     const char *row = &distal_[i * n_];
                     for (std::size_t j = 0; j < n_; ++j)
                         if (row[j])
-                            sum += a_[j] * v_[j];
-                    next_[i] = sum;
+                            sum += a[j] * v[j];
+                    next[i] = sum;
                     zero = zero && sum == 0.0;
                 }
             if (zero)
                 break;
-            v_.swap(next_);
+            std::swap(v, next);
         }
         return degree;
     }
@@ -132,8 +138,11 @@ namespace burstar
         if (evaluate(c, degree, limit) < level)
             return limit;
         // p is increasing and convex on t >= 0 (non-negative coefficients): Newton's steps from above stay above
-        // the root and approach it monotonically.
-        double t = limit;
+        // the root and approach it monotonically. p(t) >= c1 t puts the root below level / c1, where the
+        // first-order term, usually the largest, leaves only a few steps to go.
+        double t = c[1] > 0.0 ? std::min(limit, level / c[1]) : limit;
+        if (evaluate(c, degree, t) < level)
+            return t;
         for (int iteration = 0; iteration < 100; ++iteration)
         {
             const double excess = evaluate(c, degree, t) - level;
@@ -188,11 +197,26 @@ namespace burstar
         const std::size_t links = report.linkCount();
         if (links > 0 && report.linkRadii.size() == n_ * links)
         {
+            // Link k's bound is its first-order term plus higher terms no larger than the whole robot's (its radii
+            // are no larger), so c1_k t + H(t) < d_k says link k cannot limit the motion at t, nor at any smaller
+            // t; and d_k / c1_k is above its root. Starting at the smallest of those, most links are settled
+            // without their own polynomial.
+            linkFirst_.resize(links);
+            for (std::size_t k = 0; k < links; ++k)
+            {
+                double first = 0.0;
+                for (std::size_t i = 0; i < n_; ++i)
+                    first += a_[i] * report.linkRadii[i * links + k];
+                linkFirst_[k] = first;
+                if (first > 0.0)
+                    t = std::min(t, (report.linkDistance[k] - slack) / first);
+            }
+            t = std::max(t, 0.0);
             for (std::size_t k = 0; k < links && t > 0.0; ++k)
             {
                 const double distance = report.linkDistance[k] - slack;
-                // The whole robot's bound covers every link: a link it keeps clear cannot limit the motion.
-                if (evaluate(whole_, degree, t) < distance)
+                const double higher = evaluate(whole_, degree, t) - whole_[1] * t;
+                if (linkFirst_[k] * t + higher < distance)
                     continue;
                 const std::size_t linkDegree = polynomial(&report.linkRadii[k], links, coefficients_, nullptr);
                 t = below(coefficients_, linkDegree, distance, t);
@@ -210,7 +234,7 @@ namespace burstar
         std::iota(order_.begin(), order_.end(), std::size_t(0));
         std::sort(order_.begin(), order_.end(),
                   [&](std::size_t x, std::size_t y) { return report.selfClearance[x] < report.selfClearance[y]; });
-        std::fill(coefficients_.begin(), coefficients_.end(), 0.0);
+        std::fill(coefficients_.begin(), coefficients_.begin() + std::ptrdiff_t(degree) + 1, 0.0);
         bool moving = false;
         for (std::size_t rank = 0; rank < n_ && t > 0.0; ++rank)
         {

@@ -55,6 +55,7 @@ namespace burstar
         std::vector<char> rowUsed_;    ///< per joint: whether any joint is distal to it
         std::vector<double> coefficients_;
         std::vector<double> whole_;    ///< the whole robot's displacement bound
+        std::vector<double> linkFirst_;  ///< per link, the first-order coefficient of its bound
         std::vector<double> perJoint_;  ///< n x (n + 2): per joint, the coefficients of its integrated radius
         std::vector<double> level_;
         std::vector<std::size_t> order_;
