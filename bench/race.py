@@ -99,7 +99,8 @@ def main():
         print("| %s | %d/%d | %s | %s | %s | %s | %s | %d/%d | %s | %s | %s | %s |" % (
             name, sum(d["solved"] for d in b), len(b), cell(bt, "%.2f"),
             cell(median([1e3 * d["guide_time"] for d in b]), "%.2f"),
-            cell(median([d["state_checks"] for d in b]), "%.0f"), cell(median([d["distance_queries"] for d in b]), "%.0f"),
+            cell(median([d["state_checks"] for d in b]), "%.0f"),
+            cell(median([d["distance_queries"] for d in b]), "%.0f"),
             cell(median([d["path_length"] for d in b if d["solved"]]), "%.2f"),
             sum(d["solved"] for d in r), len(r), cell(rt, "%.2f"), cell(median([d["state_checks"] for d in r]), "%.0f"),
             cell(median([d["path_length"] for d in r if d["solved"]]), "%.2f"), cell(ratio, "%.2f")), flush=True)

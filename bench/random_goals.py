@@ -144,7 +144,8 @@ def main():
     settings = {"BurARAstar": ["--set", "repair_time=0"] + [a for s in args.bur_set for a in ("--set", s)],
                 "RRTConnect": []}
     problems = []
-    print("| scene | goal | BurARAstar: solved, time [ms], expansions, length | RRTConnect: solved, time [ms], length |")
+    print("| scene | goal | BurARAstar: solved, time [ms], expansions, length "
+          "| RRTConnect: solved, time [ms], length |")
     print("|---|---:|---|---|")
     for name in args.scenes.split(","):
         folder = CONFIGS / "scenarios" / "mbm_panda" / name
