@@ -227,9 +227,23 @@ TEST_P(AnytimeContract, InfiniteThresholdStopsAtTheFirstSolutionAndIsMetByIt)
     ASSERT_EQ(planner->solve(generous()), ob::PlannerStatus::EXACT_SOLUTION);
     expectPathFor(w, w.start, w.goal);
     EXPECT_TRUE(w.pdef->hasOptimizedSolution());
-    // Stopped after the first iteration: epsilon is still the initial one.
-    EXPECT_DOUBLE_EQ(planner->currentEpsilon(), planner->getEpsilon());
+    // Stopped at the first solution, the guide path: no lattice search was even made.
+    EXPECT_EQ(planner->expansions(), 0u);
+    EXPECT_EQ(planner->firstSolutionExpansions(), 0u);
+    EXPECT_LT(planner->searchSolutionTime(), 0.0);
     EXPECT_FALSE(planner->latticeOptimal());
+
+    // Without the guide as a solution, the search's first iteration: epsilon is still the initial one.
+    World own = world();
+    own.objective->setCostThreshold(ob::Cost(kInf));
+    auto searching = makePlanner(own);
+    searching->params().setParam("publish_guide", "0");
+    ASSERT_EQ(searching->solve(generous()), ob::PlannerStatus::EXACT_SOLUTION);
+    expectPathFor(own, own.start, own.goal);
+    EXPECT_TRUE(own.pdef->hasOptimizedSolution());
+    EXPECT_GT(searching->expansions(), 0u);
+    EXPECT_DOUBLE_EQ(searching->currentEpsilon(), searching->getEpsilon());
+    EXPECT_FALSE(searching->latticeOptimal());
 }
 
 TEST_P(AnytimeContract, UnreachableThresholdRepairsToTheLatticeOptimumUnmarked)

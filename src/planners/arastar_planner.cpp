@@ -70,6 +70,9 @@ namespace burstar
                              &ARAStarPlanner::getExperienceWeight, "1.:0.5:10.");
         declareParam<double>("guide_time", this, &ARAStarPlanner::setGuideTime, &ARAStarPlanner::getGuideTime,
                              "0.1:0.1:10.");
+        planner_params::declareTrueFalse(
+            *this, "publish_guide", [this](bool enabled) { setPublishGuide(enabled); },
+            [this] { return getPublishGuide(); });
         planner_params::declareWholeNumber<unsigned int>(
             *this, "seed", [this](unsigned int seed) { setSeed(seed); }, [this] { return getSeed(); }, 0u);
         planner_params::declareWholeNumber<unsigned long>(
@@ -214,6 +217,10 @@ namespace burstar
         queryGoalState_.clear();
         firstSolutionTime_ = 0.0;
         firstSolutionExpansions_ = 0;
+        searchSolutionTime_ = -1.0;
+        searchSolutionExpansions_ = 0;
+        guide_.clear();
+        guideStatistics_ = GuideTree::Statistics();
         exhausted_ = false;
         memoryLimitHit_ = false;
         guideTime_ = 0.0;
@@ -334,37 +341,54 @@ namespace burstar
             };
         }
 
-        const std::vector<double> startValues = map_->toVector(start);
+        startValues_ = map_->toVector(start);
+        targets_ = std::move(targets);
+        inRegion_ = std::move(inRegion);
         // Made here rather than in setup() so that parameters changed between solves take effect.
         generator_ = makeSuccessorGenerator();
-        graph_ = std::make_unique<JointLatticeGraph>(si_, *map_, *generator_);
-        graph_->reset(startValues.data(), targets, graphOptions_, std::move(inRegion));
-        heuristic_.reset();
         guideTime_ = 0.0;
         guideWaypoints_ = 0;
         experienceWeightUsed_ = 0.0;
         experienceActive_ = false;
+        guide_.clear();
+        guideStatistics_ = GuideTree::Statistics();
         if (useExperience_)
         {
             const auto started = std::chrono::steady_clock::now();
             const double limit = std::min(planningTime_, guideTimeLimit_);
             const auto stop = [&] { return ptc() || secondsSince(started) >= limit; };
-            const auto guide = findGuidePath(si_, *map_, startValues, targets.front(), seed_, stop);
+            GuideTree tree(si_, *map_, seed_, GuideTree::Options());
+            guide_ = tree.solve(startValues_, targets_.front(), stop);
+            guideStatistics_ = tree.statistics();
             guideTime_ = secondsSince(started);
-            if (guide.empty())
+            if (guide_.empty())
                 OMPL_WARN("%s: no guide path found in %.3f s: using the joint-distance heuristic",
                           getName().c_str(), guideTime_);
-            else
-            {
-                const auto dense = densifyPath(*graph_, guide, graphOptions_.resolution);
-                graph_->setGuide(dense, 2.0 * graphOptions_.resolution);
-                auto experience = std::make_unique<ExperienceHeuristic>(*graph_, dense, experienceWeight_,
-                                                                        graphOptions_.resolution);
-                guideWaypoints_ = experience->waypoints();
-                experienceWeightUsed_ = experience->weight();
-                experienceActive_ = true;
-                heuristic_ = std::move(experience);
-            }
+        }
+        searchStarted_ = true;
+        queryProblem_ = pdef_;
+        queryGoal_ = goal;
+        queryStart_ = startValues_;
+        if (goal->hasType(ob::GOAL_STATE))
+            queryGoalState_ = map_->toVector(goal->as<ob::GoalState>()->getState());
+        return ob::PlannerStatus::UNKNOWN;
+    }
+
+    void ARAStarPlanner::buildSearch()
+    {
+        graph_ = std::make_unique<JointLatticeGraph>(si_, *map_, *generator_);
+        graph_->reset(startValues_.data(), targets_, graphOptions_, inRegion_);
+        heuristic_.reset();
+        if (!guide_.empty())
+        {
+            const auto dense = densifyPath(*graph_, guide_, graphOptions_.resolution);
+            graph_->setGuide(dense, 2.0 * graphOptions_.resolution);
+            auto experience = std::make_unique<ExperienceHeuristic>(*graph_, dense, experienceWeight_,
+                                                                    graphOptions_.resolution);
+            guideWaypoints_ = experience->waypoints();
+            experienceWeightUsed_ = experience->weight();
+            experienceActive_ = true;
+            heuristic_ = std::move(experience);
         }
         repairHeuristic_ = std::make_unique<JointDistanceHeuristic>(*graph_, heuristicScale_, truncateHeuristic_);
         if (!heuristic_)
@@ -372,17 +396,12 @@ namespace burstar
         search_ = std::make_unique<ARAStar>(*graph_, *heuristic_);
         search_->recordExpansions(recordExpansions_);
         search_->reset(searchOptions_);
-        searchStarted_ = true;
-        queryProblem_ = pdef_;
-        queryGoal_ = goal;
-        queryStart_ = startValues;
-        if (goal->hasType(ob::GOAL_STATE))
-            queryGoalState_ = map_->toVector(goal->as<ob::GoalState>()->getState());
-        return ob::PlannerStatus::UNKNOWN;
     }
 
     void ARAStarPlanner::updateProgress()
     {
+        if (!search_)
+            return;
         epsilon_.store(search_->epsilon(), std::memory_order_relaxed);
         expansions_.store(search_->expansions(), std::memory_order_relaxed);
         iterations_.store(search_->iterations(), std::memory_order_relaxed);
@@ -409,7 +428,7 @@ namespace burstar
         return bestPath_ && opt_->isSatisfied(bestPath_->cost(opt_));
     }
 
-    void ARAStarPlanner::offerPath()
+    std::shared_ptr<og::PathGeometric> ARAStarPlanner::searchPath() const
     {
         auto path = std::make_shared<og::PathGeometric>(si_);
         ob::State *state = si_->allocState();
@@ -421,7 +440,32 @@ namespace burstar
             path->append(state);
         }
         si_->freeState(state);
+        return path;
+    }
 
+    std::shared_ptr<og::PathGeometric> ARAStarPlanner::guidePath() const
+    {
+        auto path = std::make_shared<og::PathGeometric>(si_);
+        ob::State *state = si_->allocState();
+        for (const auto &waypoint : guide_)
+        {
+            map_->fromVector(waypoint.data(), state);
+            path->append(state);
+        }
+        si_->freeState(state);
+        return path;
+    }
+
+    void ARAStarPlanner::offerGuide(std::chrono::steady_clock::time_point started)
+    {
+        // The guide is a collision-free path to the goal (every edge certified or checked).
+        firstSolutionTime_ = secondsSince(started);
+        firstSolutionExpansions_ = search_ ? search_->expansions() : 0;
+        offerPath(guidePath());
+    }
+
+    void ARAStarPlanner::offerPath(const std::shared_ptr<og::PathGeometric> &path)
+    {
         // ARA*'s own cost falls with every iteration; the objective's need not follow it (the paper's L1 edge
         // cost, or an objective other than path length), and a worse path is never published.
         const ob::Cost cost = path->cost(opt_);
@@ -470,15 +514,30 @@ namespace burstar
             if (status != ob::PlannerStatus::UNKNOWN)
                 return status;
         }
-        if (!exhausted_)
+        if (publishGuide_ && !guide_.empty() && !bestPath_)
+            offerGuide(started);
+        // The lattice, its heuristic and ARA* are made only once they are needed: a run that stops at the guide
+        // path never pays for them.
+        const bool searchWanted = !bestPath_ || (repairTime_ > 0.0 && !objectiveSatisfied());
+        if (!search_ && searchWanted)
+            buildSearch();
+        if (search_ && !exhausted_)
             continueSearch(ptc, started);
+        if (!bestPath_ && !guide_.empty())
+            // publish_guide = 0 and the search found nothing: a run that found a guide never ends without a path.
+            offerGuide(started);
 
         if (memoryLimitHit_)
             OMPL_WARN("%s: memory limit: stopped at max_states = %lu lattice states", getName().c_str(), maxStates_);
         updateProgress();
-        OMPL_INFORM("%s: %lu expansions, %lu states, epsilon %g, cost %s%s", getName().c_str(),
-                    (unsigned long)search_->expansions(), (unsigned long)graph_->stateCount(), search_->epsilon(),
-                    toString(bestCost_.load()).c_str(), latticeOptimal() ? " (optimal in the lattice)" : "");
+        if (search_)
+            OMPL_INFORM("%s: %lu expansions, %lu states, epsilon %g, cost %s%s", getName().c_str(),
+                        (unsigned long)search_->expansions(), (unsigned long)graph_->stateCount(),
+                        search_->epsilon(), toString(bestCost_.load()).c_str(),
+                        latticeOptimal() ? " (optimal in the lattice)" : "");
+        else
+            OMPL_INFORM("%s: the guide path, cost %s (no search run)", getName().c_str(),
+                        toString(bestCost_.load()).c_str());
         if (!bestPath_)
             return ob::PlannerStatus::TIMEOUT;
         publishBest();
@@ -532,12 +591,17 @@ namespace burstar
                                 "primitive_length", getName().c_str(), (unsigned long)graph_->stateCount());
                 return;
             }
+            if (searchSolutionTime_ < 0.0)
+            {
+                searchSolutionTime_ = secondsSince(started);
+                searchSolutionExpansions_ = search_->expansions();
+            }
             if (!bestPath_)
             {
                 firstSolutionTime_ = secondsSince(started);
                 firstSolutionExpansions_ = search_->expansions();
             }
-            offerPath();
+            offerPath(searchPath());
             iterationSolved_ = true;
         }
     }
@@ -553,6 +617,12 @@ namespace burstar
         data.properties["lattice states INTEGER"] = std::to_string(latticeStates_);
         data.properties["guide path time REAL"] = toString(guideTime_);
         data.properties["guide waypoints INTEGER"] = std::to_string(guideWaypoints_);
+        data.properties["guide distance queries INTEGER"] = std::to_string(guideStatistics_.distanceQueries);
+        data.properties["guide spines INTEGER"] = std::to_string(guideStatistics_.spines);
+        data.properties["search first solution time REAL"] =
+            searchSolutionTime_ >= 0.0 ? toString(searchSolutionTime_) : "inf";
+        data.properties["search first solution expansions INTEGER"] =
+            searchSolutionTime_ >= 0.0 ? std::to_string(searchSolutionExpansions_) : "";
         data.properties["experience weight REAL"] = toString(experienceWeightUsed_);
         data.properties["search exhausted BOOLEAN"] = exhausted_ ? "1" : "0";
         data.properties["memory limit reached BOOLEAN"] = memoryLimitHit_ ? "1" : "0";

@@ -60,6 +60,8 @@ namespace burstar
         std::unique_ptr<ClearanceBound> makeClearanceBound() const override;
         /// The robot's revolute and continuous joints.
         bool isRevolute(std::size_t dimension) const override;
+        /// The robot model's chain: a revolute joint's radius changes with the joints whose links lie below it.
+        bool jointCoupling(JointCoupling &coupling) const override;
 
         // The same on joint vectors in chain order (no bounds check).
         bool isCollisionFree(const double *q) const;

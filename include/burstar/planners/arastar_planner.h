@@ -2,15 +2,18 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
 
 #include "burstar/problem/joint_vector.h"
 #include "burstar/search/arastar.h"
 #include "burstar/search/experience.h"
+#include "burstar/search/guide_tree.h"
 #include "burstar/search/joint_lattice_graph.h"
 
 namespace burstar
@@ -68,6 +71,11 @@ namespace burstar
         /// Seconds the guide path may take before the search goes on with the joint-distance heuristic.
         void setGuideTime(double seconds);
         double getGuideTime() const { return guideTimeLimit_; }
+        /// true (the default): the guide path is the first solution, published as soon as it is found.
+        /// false: the first solution is the search's own; the guide is published only when a run would
+        /// otherwise end without a solution (time up, memory limit, lattice exhausted).
+        void setPublishGuide(bool publish) { publishGuide_ = publish; }
+        bool getPublishGuide() const { return publishGuide_; }
         void setSeed(unsigned int seed) { seed_ = seed; }
         unsigned int getSeed() const { return seed_; }
         /// "paper" follows the authors' implementation where it changes counts (docs/algorithm.md lists every
@@ -79,6 +87,14 @@ namespace burstar
         /// Results of the last solve, also reported as planner-data properties.
         double firstSolutionTime() const { return firstSolutionTime_; }
         std::uint64_t firstSolutionExpansions() const { return firstSolutionExpansions_; }
+        /// With the experience heuristic the first solution is the guide path itself, published as soon as it
+        /// is found (0 expansions); these tell when the search found its own (searchSolutionTime() < 0: not yet).
+        double searchSolutionTime() const { return searchSolutionTime_; }
+        std::uint64_t searchSolutionExpansions() const { return searchSolutionExpansions_; }
+        /// Seconds the last guide path took (0 without the experience heuristic).
+        double guidePathTime() const { return guideTime_; }
+        /// The guide's figures: distance queries, spines, nodes (GuideTree::Statistics).
+        const GuideTree::Statistics &guideStatistics() const { return guideStatistics_; }
         std::uint64_t expansions() const { return expansions_.load(); }
         double currentEpsilon() const { return epsilon_.load(); }
         double bestCost() const { return bestCost_.load(); }
@@ -108,11 +124,19 @@ namespace burstar
         void setGoalConnectionFirst(bool first) { graphOptions_.goalConnectionFirst = first; }
 
     private:
+        /// Start and goal targets, the successor generator and the guide path: what every run needs.
         ompl::base::PlannerStatus startSearch(const ompl::base::PlannerTerminationCondition &ptc);
+        /// The lattice graph, its heuristics and ARA*: made only for a run that searches.
+        void buildSearch();
         void continueSearch(const ompl::base::PlannerTerminationCondition &ptc,
                             std::chrono::steady_clock::time_point started);
-        /// The search's path, kept and published if it is better than the best so far by the objective.
-        void offerPath();
+        /// The search's path and the guide's, as OMPL paths.
+        std::shared_ptr<ompl::geometric::PathGeometric> searchPath() const;
+        std::shared_ptr<ompl::geometric::PathGeometric> guidePath() const;
+        /// Kept and published if it is better than the best so far by the objective.
+        void offerPath(const std::shared_ptr<ompl::geometric::PathGeometric> &path);
+        /// The guide as the first solution, at `started`'s clock.
+        void offerGuide(std::chrono::steady_clock::time_point started);
         void addSolution(const ompl::base::Cost &cost);
         /// Adds the best path to the problem definition unless it holds it already, with its current flag.
         void publishBest();
@@ -138,6 +162,7 @@ namespace burstar
         std::string preset_{"default"};
         bool recordExpansions_{false};
         bool useExperience_{true};
+        bool publishGuide_{true};
         double experienceWeight_{5.0};
         unsigned int seed_{1};
         double guideTimeLimit_{5.0};
@@ -162,11 +187,18 @@ namespace burstar
         ompl::base::GoalPtr queryGoal_;
         std::vector<double> queryStart_;
         std::vector<double> queryGoalState_;  ///< a GoalState's state, which can change in place
+        std::vector<double> startValues_;
+        std::vector<std::vector<double>> targets_;
+        std::function<bool(const double *)> inRegion_;
         ompl::base::State *goalScratch_{nullptr};  ///< for goal-region tests of lattice states
         std::size_t latticeStates_{0};
 
         double firstSolutionTime_{0.0};
         std::uint64_t firstSolutionExpansions_{0};
+        double searchSolutionTime_{-1.0};  ///< < 0 until the search itself finds a path
+        std::uint64_t searchSolutionExpansions_{0};
+        std::vector<std::vector<double>> guide_;  ///< the last guide path (empty: none)
+        GuideTree::Statistics guideStatistics_;
         ompl::base::PathPtr bestPath_;  ///< the best path of this query by the objective, null before one
         bool exhausted_{false};
         bool memoryLimitHit_{false};
