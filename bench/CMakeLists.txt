@@ -21,6 +21,11 @@ if(BURSTAR_BUILD_BENCH)
   target_link_libraries(burstar_overshoot PRIVATE burstar)
   target_compile_options(burstar_overshoot PRIVATE -Wall -Wextra)
   target_compile_definitions(burstar_overshoot PRIVATE BURSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Eager against lazy edge checks (docs/results.md, "Lazy edges").
+  add_executable(burstar_lazy_edges ${CMAKE_CURRENT_SOURCE_DIR}/lazy_edges.cpp)
+  target_link_libraries(burstar_lazy_edges PRIVATE burstar)
+  target_compile_options(burstar_lazy_edges PRIVATE -Wall -Wextra)
+  target_compile_definitions(burstar_lazy_edges PRIVATE BURSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Issue 13's table: repeated solve() calls and cost thresholds (docs/results.md, "The anytime contract").
   add_executable(burstar_anytime_contract ${CMAKE_CURRENT_SOURCE_DIR}/anytime_contract.cpp)
   target_link_libraries(burstar_anytime_contract PRIVATE burstar)

@@ -80,6 +80,8 @@ def config_text(dof, difficulty, number, length, runs, planning_time, repair_tim
             # The paper compares burs with fixed primitives under its joint-distance heuristic; burstar's
             # default experience heuristic is measured in configs/benchmarks/beyond/.
             "%s.heuristic = joint" % planner,
+            # The paper checks every edge as it is made; lazy edges change its expansion counts.
+            "%s.lazy_edges = 0" % planner,
         ]
         if planner == "burarastar":
             lines.append("%s.d_crit = %g" % (planner, D_CRIT))

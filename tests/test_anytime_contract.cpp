@@ -185,7 +185,8 @@ namespace
     }
 }  // namespace
 
-class AnytimeContract : public ::testing::TestWithParam<std::tuple<std::string, WorldKind>>
+/// Planner, world, and lazy_edges (0 or 1): the contract holds with edges checked as they are made or when reached.
+class AnytimeContract : public ::testing::TestWithParam<std::tuple<std::string, WorldKind, bool>>
 {
 protected:
     void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); }
@@ -194,6 +195,7 @@ protected:
     {
         auto planner = std::dynamic_pointer_cast<burstar::ARAStarPlanner>(
             burstar::allocatePlanner(std::get<0>(GetParam()), world.si));
+        EXPECT_TRUE(planner->params().setParam("lazy_edges", std::get<2>(GetParam()) ? "1" : "0"));
         planner->setProblemDefinition(world.pdef);
         planner->setup();
         return planner;
@@ -462,8 +464,9 @@ TEST_P(AnytimeContract, CheckerRejectingAllButStartAndGoalGivesNoPath)
 INSTANTIATE_TEST_SUITE_P(
     BothPlannersBothCheckers, AnytimeContract,
     ::testing::Combine(::testing::Values("BurARAstar", "LatticeARAstar"),
-                       ::testing::Values(WorldKind::Wall, WorldKind::PlanarArm)),
+                       ::testing::Values(WorldKind::Wall, WorldKind::PlanarArm), ::testing::Bool()),
     [](const ::testing::TestParamInfo<AnytimeContract::ParamType> &info) {
-        return std::get<0>(info.param) + (std::get<1>(info.param) == WorldKind::Wall ? "_AppWallChecker"
-                                                                                        : "_BurstarChecker");
+        return std::get<0>(info.param) +
+               (std::get<1>(info.param) == WorldKind::Wall ? "_AppWallChecker" : "_BurstarChecker") +
+               (std::get<2>(info.param) ? "_Lazy" : "_Eager");
     });

@@ -277,6 +277,8 @@ TEST_F(BurLayers, OneLayerExpandsExactlyAsBefore)
                 planner->setHeuristic("joint");
             if (explicitOne)
                 ASSERT_TRUE(planner->params().setParam("bur_layers", "1"));
+            // The reference counts are of eager edge checks.
+            ASSERT_TRUE(planner->params().setParam("lazy_edges", "0"));
             // As Python's math.radians, which made the reference figures through the command line.
             planner->setPrimitiveLength(c.degrees * (kPi / 180.0));
             planner->setEpsilon(c.dof == 2 ? 10.0 : 50.0);

@@ -21,6 +21,8 @@ namespace burstar
     {
         constexpr double kInf = std::numeric_limits<double>::infinity();
         constexpr double kDegree = boost::math::constants::pi<double>() / 180.0;
+        // docs/results.md ("Lazy edges") measures both.
+        constexpr bool kLazyEdgesByDefault = true;
 
         std::string toString(double value)
         {
@@ -45,6 +47,7 @@ namespace burstar
         specs_.directed = true;
 
         graphOptions_.resolution = 8.0 * kDegree;
+        graphOptions_.lazyEdges = kLazyEdgesByDefault;
 
         declareParam<std::string>("preset", this, &ARAStarPlanner::setPreset, &ARAStarPlanner::getPreset,
                                   "default,paper");
@@ -61,6 +64,8 @@ namespace burstar
         planner_params::declareTrueFalse(
             *this, "goal_connection", [this](bool enabled) { setGoalConnection(enabled); },
             [this] { return getGoalConnection(); });
+        planner_params::declareTrueFalse(
+            *this, "lazy_edges", [this](bool enabled) { setLazyEdges(enabled); }, [this] { return getLazyEdges(); });
         planner_params::declareWholeNumber<unsigned int>(
             *this, "goal_samples", [this](unsigned int count) { setGoalSamples(count); },
             [this] { return getGoalSamples(); }, 1u, "1:1:100");
@@ -179,6 +184,7 @@ namespace burstar
         searchOptions_.truncateInflatedHeuristic = paper;
         graphOptions_.edgeCost = paper ? EdgeCost::AuthorsL1 : EdgeCost::Euclidean;
         heuristicScale_ = paper ? 1000.0 : 1.0;
+        graphOptions_.lazyEdges = !paper && kLazyEdgesByDefault;
         if (paper)
             useExperience_ = false;
         truncateHeuristic_ = paper;

@@ -17,6 +17,9 @@ namespace burstar
         iteration_ = 1;
         expansions_ = 0;
         iterations_ = 0;
+        pendingChecks_ = 0;
+        pendingValid_ = 0;
+        pending_.clear();
         nodes_.clear();
         heap_.clear();
         heapKeys_.clear();
@@ -50,8 +53,13 @@ namespace burstar
         double inflated = epsilon_ * h;
         if (options_.truncateInflatedHeuristic)
             inflated = std::floor(inflated);
-        const Node &n = nodes_[id];
-        return {n.g + inflated, options_.tieBreak == TieBreak::SmallerHeuristic ? h : 0.0};
+        return {bestCost(id) + inflated, options_.tieBreak == TieBreak::SmallerHeuristic ? h : 0.0};
+    }
+
+    double ARAStar::bestCost(StateId id) const
+    {
+        const double g = nodes_[id].g;
+        return pending_.used() ? std::min(g, pending_.bestCost(id)) : g;
     }
 
     double ARAStar::goalCost() const
@@ -175,9 +183,10 @@ namespace burstar
         {
             // The success test comes before the stop test, as in SMPL: a finished iteration is never lost.
             const double goalG = goalCost();
-            if (heap_.empty())
+            // Only states the heuristic calls dead ends left (h = +inf): no path, whatever their number.
+            if (heap_.empty() || (goalG == kInfiniteCost && heapKeys_.front().f == kInfiniteCost))
                 return goalG < kInfiniteCost ? Outcome::Solved : Outcome::Exhausted;
-            if (heap_.front() == goal || heapKeys_.front().f >= goalG)
+            if ((heap_.front() == goal && !pendingFirst(goal)) || heapKeys_.front().f >= goalG)
             {
                 ++iterations_;
                 if (epsilon_ <= options_.finalEpsilon)
@@ -188,12 +197,17 @@ namespace burstar
                 return Outcome::Interrupted;
 
             const StateId state = heapPop();
+            if (pendingFirst(state) && !settlePending(state))
+                continue;
             Node &expanded = nodes_[state];
             if (recordExpansions_ && expanded.closedIn == 0)
                 expansionOrder_.push_back(state);
             expanded.closedIn = iteration_;
             ++expansions_;
             const double g = expanded.g;
+            // Pending edges into a state cost no less than its g once it is expanded: none can improve it.
+            if (pending_.used())
+                pending_.drop(state);
 
             successors_.clear();
             graph_.successors(state, successors_);
@@ -203,6 +217,11 @@ namespace burstar
                 const double candidate = g + succ.cost;
                 if (!(candidate < next.g))
                     continue;
+                if (succ.pending != kCheckedEdge)
+                {
+                    offerPending(state, succ, candidate);
+                    continue;
+                }
                 next.g = candidate;
                 next.parent = state;
                 if (next.closedIn == iteration_)
@@ -222,6 +241,50 @@ namespace burstar
                     heapPush(succ.state);
             }
         }
+    }
+
+    bool ARAStar::settlePending(StateId state)
+    {
+        const PendingEdges::Edge edge = pending_.takeBest(state);
+        ++pendingChecks_;
+        if (graph_.edgeValid(edge.parent, state, edge.token))
+        {
+            ++pendingValid_;
+            Node &n = nodes_[state];
+            n.g = edge.cost;
+            n.parent = edge.parent;
+            // Its key has not changed, so it is still the least in OPEN; the goal goes back for the success test.
+            if (state != graph_.goalState())
+                return true;
+        }
+        if (bestCost(state) < kInfiniteCost)
+            heapPush(state);
+        return false;
+    }
+
+    void ARAStar::offerPending(StateId from, const Successor &successor, double cost)
+    {
+        pending_.offer(successor.state, {cost, from, successor.pending});
+        Node &next = nodes_[successor.state];
+        if (next.closedIn == iteration_)
+        {
+            if (!next.inIncons)
+            {
+                next.inIncons = true;
+                incons_.push_back(successor.state);
+            }
+        }
+        else if (next.heapIndex != kNotInHeap)
+        {
+            const Key k = key(successor.state);
+            if (less(k, heapKeys_[next.heapIndex]))
+            {
+                heapKeys_[next.heapIndex] = k;
+                heapSiftUp(next.heapIndex);
+            }
+        }
+        else
+            heapPush(successor.state);
     }
 
     void ARAStar::replaceHeuristic(Heuristic &heuristic)

@@ -1,6 +1,9 @@
 #include "burstar/search/joint_lattice_graph.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <stdexcept>
 #include <typeinfo>
 
 #include <boost/math/constants/constants.hpp>
@@ -21,6 +24,21 @@ namespace burstar
             kConnected = 1,
             kBlocked = 2
         };
+
+        // A pending edge's token: its kind in the low two bits, then what it takes to check it. A primitive keeps
+        // its joint (8 bits), its steps + 2048 (12 bits) and whether a certified prefix of its start state's is
+        // kept for it (1 bit); a goal connection its target's index.
+        enum : EdgeToken
+        {
+            kPrimitiveEdge = 1,
+            kGoalEdge = 2,
+            kRejoinEdge = 3
+        };
+        constexpr EdgeToken kKindMask = 3;
+        constexpr std::uint32_t kMaxTokenJoint = 255;
+        constexpr std::int32_t kMaxTokenSteps = 2047;
+        constexpr EdgeToken kPrefixedToken = EdgeToken(1) << 22;
+        constexpr std::size_t kMaxTokenTarget = (std::size_t(1) << 30) - 1;
     }  // namespace
 
     JointLatticeGraph::JointLatticeGraph(ob::SpaceInformationPtr si, const JointVectorMap &map,
@@ -62,6 +80,9 @@ namespace burstar
         guideCount_ = 0;
         primitiveKnown_.clear();
         prefixEnd_.assign(map_.size(), 0.0);
+        prefixBlock_.clear();
+        prefixes_.clear();
+        rejoinKnown_.clear();
         edgeChecks_ = 0;
 
         // The authors' lattice: span / round(span / 1 deg) per joint, from the lower limit.
@@ -113,7 +134,9 @@ namespace burstar
                 nearest = firstGuide_ + StateId(i);
             }
         }
-        if (nearest != kNoState && motionValid(q, lattice_.values(nearest)))
+        if (nearest != kNoState && options_.lazyEdges)
+            pushLazyRejoin(state, nearest, out);
+        else if (nearest != kNoState && motionValid(q, lattice_.values(nearest)))
             out.push_back({nearest, edgeCost(state, nearest)});
     }
 
@@ -200,6 +223,8 @@ namespace burstar
     {
         if (!options_.goalConnection)
             return;
+        if (options_.lazyEdges)
+            return connectToGoalsLazily(state, out);
         const std::size_t targets = targets_.size();
         if (connection_.size() < lattice_.size() * targets)
             connection_.resize((lattice_.size() + lattice_.size() / 8 + 1024) * targets, kUntried);
@@ -243,12 +268,127 @@ namespace burstar
             const StateId next = lattice_.neighbour(state, move.joint, move.steps);
             if (next == kNoState)
                 continue;
+            if (!move.certified && options_.lazyEdges)
+            {
+                pushLazyPrimitive(state, next, move, out);
+                continue;
+            }
             if (!move.certified && !primitiveValid(state, next, move))
                 continue;
             out.push_back({next, edgeCost(state, next)});
         }
         if (!options_.goalConnectionFirst)
             connectToGoals(state, out);
+    }
+
+    unsigned JointLatticeGraph::knownPrimitive(StateId from, unsigned forward)
+    {
+        if (primitiveKnown_.size() < lattice_.size())
+            primitiveKnown_.resize(lattice_.size() + lattice_.size() / 8 + 1024, 0);
+        return unsigned(primitiveKnown_[from] >> (2 * forward) & 3u);
+    }
+
+    bool JointLatticeGraph::keepPrefix(StateId from, const Move &move)
+    {
+        if (prefixBlock_.size() <= from)
+            prefixBlock_.resize(lattice_.size() + lattice_.size() / 8 + 1024, 0);
+        const std::size_t moves = 2 * lattice_.dimension();
+        if (prefixBlock_[from] == 0)
+        {
+            if (prefixes_.size() + moves >= std::numeric_limits<std::uint32_t>::max())
+                return false;
+            prefixBlock_[from] = std::uint32_t(prefixes_.size() + 1);
+            prefixes_.resize(prefixes_.size() + moves, std::numeric_limits<double>::quiet_NaN());
+        }
+        double &kept = prefixes_[prefixBlock_[from] - 1 + 2 * move.joint + (move.steps > 0 ? 0 : 1)];
+        if (std::isnan(kept))
+            kept = move.certifiedPrefix;
+        return kept == move.certifiedPrefix;
+    }
+
+    void JointLatticeGraph::pushLazyPrimitive(StateId from, StateId to, const Move &move,
+                                              std::vector<Successor> &out)
+    {
+        const bool single = move.steps == 1 || move.steps == -1;
+        if (single && lattice_.dimension() <= 32)
+        {
+            const unsigned known = knownPrimitive(from, 2 * move.joint + (move.steps > 0 ? 0 : 1));
+            if (known == 1)
+                out.push_back({to, edgeCost(from, to)});
+            if (known)
+                return;
+        }
+        EdgeToken token = kCheckedEdge;
+        if (move.joint <= kMaxTokenJoint && std::abs(move.steps) <= kMaxTokenSteps)
+            token = kPrimitiveEdge | EdgeToken(move.joint) << 2 | EdgeToken(move.steps + kMaxTokenSteps + 1) << 10;
+        if (move.certifiedPrefix > 0.0 && token != kCheckedEdge)
+            token = single && keepPrefix(from, move) ? token | kPrefixedToken : kCheckedEdge;
+        // A move the token cannot describe is checked now, as without lazy edges.
+        if (token == kCheckedEdge)
+        {
+            if (primitiveValid(from, to, move))
+                out.push_back({to, edgeCost(from, to)});
+            return;
+        }
+        out.push_back({to, edgeCost(from, to), token});
+    }
+
+    void JointLatticeGraph::connectToGoalsLazily(StateId state, std::vector<Successor> &out)
+    {
+        const std::size_t targets = targets_.size();
+        if (connection_.size() < lattice_.size() * targets)
+            connection_.resize((lattice_.size() + lattice_.size() / 8 + 1024) * targets, kUntried);
+        for (std::size_t t = 0; t < targets; ++t)
+        {
+            const std::uint8_t known = connection_[std::size_t(state) * targets + t];
+            if (known == kConnected || (known == kUntried && t > kMaxTokenTarget &&
+                                        motionValid(lattice_.values(state), lattice_.values(targets_[t]))))
+                out.push_back({targets_[t], edgeCost(state, targets_[t])});
+            else if (known == kUntried && t <= kMaxTokenTarget)
+                out.push_back({targets_[t], edgeCost(state, targets_[t]), kGoalEdge | EdgeToken(t) << 2});
+        }
+    }
+
+    void JointLatticeGraph::pushLazyRejoin(StateId from, StateId waypoint, std::vector<Successor> &out)
+    {
+        if (rejoinKnown_.size() <= from)
+            rejoinKnown_.resize(lattice_.size() + lattice_.size() / 8 + 1024, kUntried);
+        const std::uint8_t known = rejoinKnown_[from];
+        if (known != kBlocked)
+            out.push_back({waypoint, edgeCost(from, waypoint), known == kConnected ? kCheckedEdge : kRejoinEdge});
+    }
+
+    bool JointLatticeGraph::edgeValid(StateId from, StateId to, EdgeToken token)
+    {
+        switch (token & kKindMask)
+        {
+            case kPrimitiveEdge:
+            {
+                const auto joint = std::uint32_t(token >> 2 & kMaxTokenJoint);
+                const auto steps = std::int32_t(token >> 10 & 0xFFFu) - (kMaxTokenSteps + 1);
+                Move move{joint, steps, false};
+                if (token & kPrefixedToken)
+                    move.certifiedPrefix = prefixes_[prefixBlock_[from] - 1 + 2 * joint + (steps > 0 ? 0 : 1)];
+                return primitiveValid(from, to, move);
+            }
+            case kGoalEdge:
+            {
+                const std::size_t t = token >> 2;
+                std::uint8_t &known = connection_[std::size_t(from) * targets_.size() + t];
+                if (known == kUntried)
+                    known = motionValid(lattice_.values(from), lattice_.values(to)) ? kConnected : kBlocked;
+                return known == kConnected;
+            }
+            case kRejoinEdge:
+            {
+                std::uint8_t &known = rejoinKnown_[from];
+                if (known == kUntried)
+                    known = motionValid(lattice_.values(from), lattice_.values(to)) ? kConnected : kBlocked;
+                return known == kConnected;
+            }
+            default:
+                throw std::logic_error("JointLatticeGraph::edgeValid: not a pending edge's token");
+        }
     }
 
     double JointDistanceHeuristic::costToGo(StateId state)

@@ -22,7 +22,8 @@ namespace burstar
     /// Parameters (declareParam): epsilon, delta_epsilon, primitive_length [rad], planning_time and
     /// repair_time [s, measured from the start of solve; repair_time 0 stops at the first solution; both
     /// unbounded by default], goal_connection, goal_samples (targets drawn from a sampleable goal region),
-    /// max_states (a memory budget), preset ("default" or "paper").
+    /// max_states (a memory budget), lazy_edges (check an edge when the search reaches a state through it, not
+    /// when it is made), preset ("default" or "paper").
     ///
     /// The anytime contract, as OMPL's RRTstar and BITstar keep it: every solve() that returns EXACT_SOLUTION
     /// leaves the best path found in the problem definition (published again when the caller cleared the
@@ -55,6 +56,11 @@ namespace burstar
         double getRepairTime() const { return repairTime_; }
         void setGoalConnection(bool enabled) { graphOptions_.goalConnection = enabled; }
         bool getGoalConnection() const { return graphOptions_.goalConnection; }
+        /// Lazy edges (Lazy Weighted A*): primitive edges, goal connections and guide rejoins are checked when the
+        /// search is about to reach a state through them, not when they are made. false: every edge is checked as
+        /// it is made (the paper's search, and its expansion counts).
+        void setLazyEdges(bool enabled) { graphOptions_.lazyEdges = enabled; }
+        bool getLazyEdges() const { return graphOptions_.lazyEdges; }
         void setGoalSamples(unsigned int count);
         unsigned int getGoalSamples() const { return goalSamples_; }
         void setMaxStates(unsigned long count) { maxStates_ = count; }
@@ -80,6 +86,8 @@ namespace burstar
         double firstSolutionTime() const { return firstSolutionTime_; }
         std::uint64_t firstSolutionExpansions() const { return firstSolutionExpansions_; }
         std::uint64_t expansions() const { return expansions_.load(); }
+        /// Lazy edges the search had the graph check (ARAStar::pendingChecks), 0 without lazy edges.
+        std::uint64_t pendingChecks() const { return search_ ? search_->pendingChecks() : 0; }
         double currentEpsilon() const { return epsilon_.load(); }
         double bestCost() const { return bestCost_.load(); }
         bool searchExhausted() const { return exhausted_; }

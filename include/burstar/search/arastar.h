@@ -5,8 +5,9 @@
 #include <limits>
 #include <vector>
 
-#include "burstar/search/search_graph.h"
 #include "burstar/search/grow_array.h"
+#include "burstar/search/pending_edges.h"
+#include "burstar/search/search_graph.h"
 
 namespace burstar
 {
@@ -15,6 +16,14 @@ namespace burstar
     /// after each improvement eps drops by a step down to the final value, states improved after their
     /// expansion (INCONS) re-enter OPEN and OPEN is re-keyed. The search can be interrupted at any expansion and
     /// resumed later.
+    ///
+    /// Edges the graph gives unchecked (Successor::pending) are taken as Lazy Weighted A* takes them (Cohen,
+    /// Phillips and Likhachev 2014): each is kept with the cost of the path through it, a state's key is made of
+    /// the cheaper of its g and its cheapest pending edge, and when a state comes off OPEN through a pending edge
+    /// the graph checks that edge first; a valid one makes the state's g, an invalid one is dropped and the state
+    /// goes back with its next-best cost. g, parents, the goal's cost and path() stand on checked edges only, so
+    /// each iteration is within eps of the best path of the graph of valid edges, as without lazy edges. A graph
+    /// that gives none is searched exactly as before.
     class ARAStar
     {
     public:
@@ -68,6 +77,9 @@ namespace burstar
         double goalCost() const;
         std::uint64_t expansions() const { return expansions_; }
         std::uint64_t iterations() const { return iterations_; }
+        /// Pending edges checked (SearchGraph::edgeValid calls), and how many of them were valid.
+        std::uint64_t pendingChecks() const { return pendingChecks_; }
+        std::uint64_t pendingValid() const { return pendingValid_; }
 
         /// States from start to goal along the best path found; empty when none.
         std::vector<StateId> path() const;
@@ -78,6 +90,8 @@ namespace burstar
 
         /// Bytes of search data per state, for memory reporting.
         static constexpr std::size_t bytesPerState() { return sizeof(Node); }
+        /// Bytes held for pending edges (0 unless the graph gives them).
+        std::size_t pendingBytes() const { return pending_.bytes(); }
 
     private:
         struct Key
@@ -100,6 +114,16 @@ namespace burstar
         double heuristic(StateId id);
         Key key(StateId id);
         static bool less(const Key &a, const Key &b) { return a.f < b.f || (a.f == b.f && a.tie < b.tie); }
+
+        /// The cheaper of a state's g and its cheapest pending edge: the cost its key is made of.
+        double bestCost(StateId id) const;
+        /// Whether a state's cheapest pending edge is cheaper than its g.
+        bool pendingFirst(StateId id) const { return pending_.used() && pending_.bestCost(id) < nodes_[id].g; }
+        /// A state just off OPEN through a pending edge: the graph checks that edge. True when the state is to be
+        /// expanded now (the edge is valid); otherwise it is back in OPEN with its next-best cost, or out of it.
+        bool settlePending(StateId state);
+        /// Keeps a pending edge from the state being expanded, and queues its end as an improved successor.
+        void offerPending(StateId from, const Successor &successor, double cost);
 
         void heapPush(StateId id);
         void heapSiftUp(std::uint32_t index);
@@ -125,6 +149,9 @@ namespace burstar
         std::uint32_t iteration_{1};
         std::uint64_t expansions_{0};
         std::uint64_t iterations_{0};
+        std::uint64_t pendingChecks_{0};
+        std::uint64_t pendingValid_{0};
+        PendingEdges pending_;
         // Per-state arrays grow without copying (GrowArray): a copy of this size would stall the search.
         GrowArray<Node> nodes_;
         GrowArray<StateId> heap_;

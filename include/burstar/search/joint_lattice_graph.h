@@ -40,6 +40,10 @@ namespace burstar
             /// planner after them; the order only decides ties.
             bool goalConnectionFirst{false};
             EdgeCost edgeCost{EdgeCost::Euclidean};
+            /// Lazy edges: fallback and fixed primitives, goal connections and guide rejoins not yet known are
+            /// given unchecked (Successor::pending) and checked in edgeValid() when the search needs them.
+            /// Certified spines need no check either way.
+            bool lazyEdges{false};
         };
 
         JointLatticeGraph(ompl::base::SpaceInformationPtr si, const JointVectorMap &map,
@@ -63,6 +67,7 @@ namespace burstar
         StateId goalState() const override { return goal_; }
         std::size_t stateCount() const override { return lattice_.size(); }
         void successors(StateId state, std::vector<Successor> &out) override;
+        bool edgeValid(StateId from, StateId to, EdgeToken token) override;
 
         const JointLattice &lattice() const { return lattice_; }
         const std::vector<StateId> &goalTargets() const { return targets_; }
@@ -80,6 +85,14 @@ namespace burstar
         void connectToGoals(StateId state, std::vector<Successor> &out);
         void followGuide(StateId state, std::vector<Successor> &out);
         bool isGuide(StateId state) const { return state >= firstGuide_ && state - firstGuide_ < guideCount_; }
+        // Lazy edges: each gives the edge checked when its answer is already known, pending otherwise.
+        void pushLazyPrimitive(StateId from, StateId to, const Move &move, std::vector<Successor> &out);
+        void connectToGoalsLazily(StateId state, std::vector<Successor> &out);
+        void pushLazyRejoin(StateId from, StateId waypoint, std::vector<Successor> &out);
+        /// The primitive cache's entry of a single-cell move from a state: 0 unknown, 1 valid, 2 blocked.
+        unsigned knownPrimitive(StateId from, unsigned forward);
+        /// Keeps a single-cell move's certified prefix for its pending edge; false if another one is kept there.
+        bool keepPrefix(StateId from, const Move &move);
 
         ompl::base::SpaceInformationPtr si_;
         const JointVectorMap &map_;
@@ -107,6 +120,13 @@ namespace burstar
         double *fromValues_{nullptr};  ///< from_'s and to_'s values when the space is a plain RealVectorStateSpace
         double *toValues_{nullptr};
         std::vector<double> prefixEnd_;
+        /// Lazy edges: per state, 0 or 1 + the offset in prefixes_ of its single-cell moves' certified prefixes
+        /// (+j0, -j0, +j1, ...; NaN where none is kept), which pending edges out of it refer to. A kept prefix is
+        /// never changed, so a pending edge is checked as the move that made it.
+        GrowArray<std::uint32_t> prefixBlock_;
+        GrowArray<double> prefixes_;
+        /// Lazy edges: per state, whether its guide rejoin is known (the bits of connection_).
+        GrowArray<std::uint8_t> rejoinKnown_;
         std::uint64_t edgeChecks_{0};
     };
 

@@ -1,15 +1,25 @@
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "burstar/search/types.h"
 
 namespace burstar
 {
+    /// What a graph says about an edge it gives without having checked it (a lazy edge): its own description,
+    /// handed back to SearchGraph::edgeValid when the search needs the answer. kCheckedEdge marks an edge known
+    /// to be valid.
+    using EdgeToken = std::uint32_t;
+    constexpr EdgeToken kCheckedEdge = 0;
+
     struct Successor
     {
         StateId state;
         double cost;
+        /// kCheckedEdge, or the graph's token of an edge not checked yet: the search calls edgeValid before any
+        /// path through it counts.
+        EdgeToken pending{kCheckedEdge};
     };
 
     /// The graph a search runs on (SMPL's split): states, their successors and edge costs. It knows nothing of
@@ -24,8 +34,13 @@ namespace burstar
         virtual StateId goalState() const = 0;
         /// Number of states discovered so far; ids are below it.
         virtual std::size_t stateCount() const = 0;
-        /// Appends the successors of state to out (cleared by the caller). Called once per expansion.
+        /// Appends the successors of state to out (cleared by the caller). Called once per expansion. An edge may
+        /// be given unchecked (Successor::pending), with the cost it has if it is valid.
         virtual void successors(StateId state, std::vector<Successor> &out) = 0;
+        /// Whether the edge that successors(from, ...) gave to `to` with this token is valid. The search asks only
+        /// about edges it is about to rely on, and may ask again about one (after a state's re-expansion). A graph
+        /// that gives no pending edges is never asked; this one throws std::logic_error.
+        virtual bool edgeValid(StateId from, StateId to, EdgeToken token);
     };
 
     /// An estimate of the cost from a state to the goal state; 0 at the goal.
