@@ -37,6 +37,7 @@ find_package(fcl REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(assimp REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options filesystem system serialization)
 find_package(Threads REQUIRED)
 find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
@@ -60,7 +61,7 @@ target_include_directories(burstar PUBLIC
 target_include_directories(burstar PRIVATE ${TINYXML_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(burstar
   PUBLIC burstar::ompl fcl Eigen3::Eigen Boost::filesystem Boost::system Threads::Threads
-  PRIVATE ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp Boost::program_options ${CMAKE_DL_LIBS})
+  PRIVATE ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp assimp::assimp Boost::program_options ${CMAKE_DL_LIBS})
 target_compile_options(burstar PRIVATE -Wall -Wextra)
 target_compile_definitions(burstar PRIVATE TIXML_USE_STL)
 

@@ -6,7 +6,7 @@ packages=(
   libompl-dev ompl-demos libfcl-dev libccd-dev libeigen3-dev
   liburdfdom-dev libtinyxml-dev libboost-program-options-dev libboost-filesystem-dev
   libboost-system-dev libboost-serialization-dev
-  libyaml-cpp-dev libgtest-dev libbenchmark-dev
+  libyaml-cpp-dev libassimp-dev libgtest-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy sqlite3
   clang-14 libclang-rt-14-dev llvm-14
 )

@@ -926,14 +926,17 @@ TEST(LoaderErrors, MalformedXml)
                      "not a valid SRDF document");
 }
 
-TEST(LoaderErrors, MeshCollision)
+TEST(LoaderErrors, MeshCollisionFileMissing)
 {
+    // tests/test_mesh_robot.cpp has the meshes that load and the other mesh errors.
     const std::string urdf = urdfDocument(
         sphereLink("base") +
         "<link name=\"arm\"><collision><geometry><mesh filename=\"arm.stl\"/></geometry></collision></link>" +
         joint("j1", "revolute", "base", "arm"));
-    expectInputError([&] { parseRobot(urdf, "", "mesh.urdf"); }, "mesh.urdf", "link 'arm' collision",
-                     "mesh geometry is not supported (use spheres, boxes or cylinders)");
+    RobotLoadOptions options;
+    options.baseDirectory = "/nonexistent";
+    expectInputError([&] { parseRobot(urdf, "", "mesh.urdf", "", options); }, "mesh.urdf",
+                     "link 'arm' collision mesh 'arm.stl'", "/nonexistent/arm.stl: cannot read file");
 }
 
 TEST(LoaderErrors, BadGeometrySizes)
@@ -960,7 +963,7 @@ TEST(LoaderErrors, BadGeometrySizes)
         "</link>" +
         joint("j1", "revolute", "base", "arm"));
     expectInputError([&] { parseRobot(capsule, "", "capsule.urdf"); }, "capsule.urdf", "link 'arm' collision",
-                     "sphere, box or cylinder");
+                     "sphere, box, cylinder or mesh");
 }
 
 TEST(LoaderErrors, ZeroAxis)

@@ -129,6 +129,11 @@ namespace burstar::cli
                                                                  (corner & 2 ? 0.5 : -0.5) * shape.size.y(),
                                                                  (corner & 4 ? 0.5 : -0.5) * shape.size.z()));
                     break;
+                case ShapeType::Mesh:
+                    // The top view of a mesh as the hull of its vertices: concave outlines are filled in.
+                    for (const Eigen::Vector3d &vertex : shape.mesh->vertices())
+                        corners.push_back(pose * vertex);
+                    break;
             }
             std::vector<Eigen::Vector2d> flat;
             for (const Eigen::Vector3d &c : corners)

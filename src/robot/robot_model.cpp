@@ -47,12 +47,14 @@ namespace burstar
         }
 
         /// Largest distance of any point of the shape from the line (a, u), the shape sitting in a link at
-        /// linkPose. The distance to a line is convex, so over a box it peaks at a corner; a cylinder is bounded by
-        /// its cap centres plus its radius (the distance is 1-Lipschitz), exact when the caps are perpendicular to
-        /// the line.
+        /// linkPose. The distance to a line is convex, so over a box it peaks at a corner and over a mesh at a
+        /// vertex; a cylinder is bounded by its cap centres plus its radius (the distance is 1-Lipschitz), exact
+        /// when the caps are perpendicular to the line.
         double farthestFromLine(const Shape &shape, const Eigen::Isometry3d &linkPose, const Eigen::Vector3d &a,
                                 const Eigen::Vector3d &u)
         {
+            if (shape.type == ShapeType::Mesh)
+                return shape.mesh->farthestFromLine(linkPose * shape.pose, a, u);
             const Eigen::Vector3d centre = linkPose * shape.pose.translation();
             if (shape.type == ShapeType::Sphere)
                 return distanceToLine(centre, a, u) + shape.size.x();
@@ -102,6 +104,10 @@ namespace burstar
                                             "', whose child link is another one");
             if (!link.origin.matrix().allFinite())
                 throw modelError(name_, "link '" + link.name + "' has a non-finite origin");
+            for (const Shape &shape : link.shapes)
+                if ((shape.type == ShapeType::Mesh) != (shape.mesh != nullptr))
+                    throw modelError(name_, "link '" + link.name + "' has a shape whose mesh pointer does not match "
+                                                "its type (set for meshes, and only for them)");
         }
         for (int j = 0; j < jointCount; ++j)
         {

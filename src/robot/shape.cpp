@@ -12,6 +12,8 @@ namespace burstar
                 return "box";
             case ShapeType::Cylinder:
                 return "cylinder";
+            case ShapeType::Mesh:
+                return "mesh";
         }
         return "unknown";
     }

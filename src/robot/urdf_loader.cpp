@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -9,6 +10,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 #include <boost/math/constants/constants.hpp>
@@ -18,6 +20,8 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "burstar/error.h"
+#include "burstar/robot/mesh_loader.h"
+#include "resource_path.h"
 
 namespace burstar
 {
@@ -106,9 +110,11 @@ namespace burstar
         {
         public:
             RobotBuilder(const urdf::ModelInterface &model, std::map<std::string, int> collisionCounts,
-                         std::string urdfdomExplanation, const std::string &urdfName, const std::string &srdfName)
+                         std::string urdfdomExplanation, const std::string &urdfName, const std::string &srdfName,
+                         detail::ResourceLocator locator)
               : model_(model), collisionCounts_(std::move(collisionCounts)),
-                urdfdomExplanation_(std::move(urdfdomExplanation)), urdfName_(urdfName), srdfName_(srdfName)
+                urdfdomExplanation_(std::move(urdfdomExplanation)), urdfName_(urdfName), srdfName_(srdfName),
+                locator_(std::move(locator))
             {
             }
 
@@ -318,7 +324,45 @@ namespace burstar
                 return value;
             }
 
-            std::vector<Shape> collisionShapes(const urdf::Link &link) const
+            /// The mesh a <mesh> element names, scaled; one Mesh per file and scale, shared by every shape using it.
+            std::shared_ptr<const Mesh> collisionMesh(const urdf::Mesh &element, const std::string &field)
+            {
+                const std::string filename = element.filename;
+                const std::string meshField = field + " mesh '" + filename + "'";
+                const Eigen::Vector3d scale(element.scale.x, element.scale.y, element.scale.z);
+                if (!scale.allFinite() || (scale.array() == 0.0).any())
+                    throw InputError(urdfName_, meshField + " scale",
+                                     "three non-zero finite factors (got " + numberText(scale.x()) + " " +
+                                         numberText(scale.y()) + " " + numberText(scale.z()) + ")");
+                std::string path;
+                try
+                {
+                    path = locator_.resolve(filename);
+                }
+                catch (const detail::ResourceError &error)
+                {
+                    throw InputError(urdfName_, meshField, error.what());
+                }
+                // One file read once however it is named (relative, absolute, file://, package://).
+                std::error_code ignored;
+                const std::string canonical = std::filesystem::weakly_canonical(path, ignored).string();
+                auto &cached = meshes_[{canonical.empty() ? path : canonical, scale.x(), scale.y(), scale.z()}];
+                if (cached)
+                    return cached;
+                MeshFileOptions options;
+                options.scale = scale;
+                try
+                {
+                    cached = loadMesh(path, options);
+                }
+                catch (const InputError &error)
+                {
+                    throw InputError(urdfName_, meshField, error.what());
+                }
+                return cached;
+            }
+
+            std::vector<Shape> collisionShapes(const urdf::Link &link)
             {
                 std::vector<urdf::CollisionSharedPtr> collisions = link.collision_array;
                 if (collisions.empty() && link.collision)
@@ -329,7 +373,8 @@ namespace burstar
                 const auto written = collisionCounts_.find(link.name);
                 if (written != collisionCounts_.end() && written->second != static_cast<int>(collisions.size()))
                     throw InputError(urdfName_, field,
-                                     "a <geometry> with one sphere, box or cylinder and numeric sizes and origin "
+                                     "a <geometry> with one sphere, box, cylinder or mesh and numeric sizes, scale "
+                                     "and origin "
                                      "(urdfdom could not read one of the link's collision elements)" +
                                          urdfdomExplanation_);
                 std::vector<Shape> shapes;
@@ -365,15 +410,15 @@ namespace burstar
                             break;
                         }
                         case urdf::Geometry::MESH:
-                            throw InputError(urdfName_, field,
-                                             "mesh geometry is not supported (use spheres, boxes or cylinders)");
+                            shapes.push_back(Shape::triangleMesh(
+                                collisionMesh(static_cast<const urdf::Mesh &>(*collision->geometry), field), pose));
+                            break;
                     }
                 }
                 return shapes;
             }
 
-            Link makeLink(const urdf::Link &urdfLink, std::vector<Joint> &joints,
-                          std::vector<std::string> &frozen) const
+            Link makeLink(const urdf::Link &urdfLink, std::vector<Joint> &joints, std::vector<std::string> &frozen)
             {
                 Link link;
                 link.name = urdfLink.name;
@@ -462,6 +507,8 @@ namespace burstar
             const std::string urdfdomExplanation_;  ///< what urdfdom said about the elements it dropped
             const std::string &urdfName_;
             const std::string &srdfName_;
+            detail::ResourceLocator locator_;
+            std::map<std::tuple<std::string, double, double, double>, std::shared_ptr<const Mesh>> meshes_;
             std::vector<urdf::LinkConstSharedPtr> order_;
             std::map<std::string, int> index_;
             std::set<std::string> chain_;
@@ -508,8 +555,21 @@ namespace burstar
             }
         }
 
+        /// The package path of the options, then ROS_PACKAGE_PATH's entries.
+        std::vector<std::string> packageSearchPath(const RobotLoadOptions &options)
+        {
+            std::vector<std::string> path = options.packagePath;
+            const char *ros = options.useRosPackagePath ? std::getenv("ROS_PACKAGE_PATH") : nullptr;
+            if (ros)
+                for (const std::string &entry : detail::splitSearchPath(ros))
+                    path.push_back(entry);
+            return path;
+        }
+
         std::shared_ptr<const RobotModel> buildRobot(const std::string &urdfXml, const std::string *srdfXml,
-                                                     const std::string &urdfName, const std::string &srdfName)
+                                                     const std::string &urdfName, const std::string &srdfName,
+                                                     const std::string &meshDirectory,
+                                                     const RobotLoadOptions &options)
         {
             TiXmlDocument urdfDocument;
             urdfDocument.Parse(urdfXml.c_str());
@@ -571,23 +631,35 @@ namespace burstar
                 if (!srdfRoot || srdfRoot->ValueStr() != "robot")
                     throw InputError(srdfName, "", "not a valid SRDF document (the root element must be <robot>)");
             }
-            return RobotBuilder(*model, std::move(collisionCounts), urdfdomExplanation, urdfName, srdfName)
+            return RobotBuilder(*model, std::move(collisionCounts), urdfdomExplanation, urdfName, srdfName,
+                                detail::ResourceLocator(meshDirectory, packageSearchPath(options)))
                 .build(srdfRoot);
         }
     }  // namespace
 
-    std::shared_ptr<const RobotModel> loadRobot(const std::string &urdfPath, const std::string &srdfPath)
+    std::shared_ptr<const RobotModel> loadRobot(const std::string &urdfPath, const std::string &srdfPath,
+                                                const RobotLoadOptions &options)
     {
         const std::string urdfXml = readFile(urdfPath);
+        // Relative mesh names are relative to the URDF, as for ROS tools that read it from a file.
+        const std::string meshDirectory = std::filesystem::path(urdfPath).parent_path().string();
+        const std::string base = meshDirectory.empty() ? "." : meshDirectory;
         if (srdfPath.empty())
-            return buildRobot(urdfXml, nullptr, urdfPath, srdfPath);
+            return buildRobot(urdfXml, nullptr, urdfPath, srdfPath, base, options);
         const std::string srdfXml = readFile(srdfPath);
-        return buildRobot(urdfXml, &srdfXml, urdfPath, srdfPath);
+        return buildRobot(urdfXml, &srdfXml, urdfPath, srdfPath, base, options);
     }
 
     std::shared_ptr<const RobotModel> parseRobot(const std::string &urdfXml, const std::string &srdfXml,
-                                                 const std::string &urdfName, const std::string &srdfName)
+                                                 const std::string &urdfName, const std::string &srdfName,
+                                                 const RobotLoadOptions &options)
     {
-        return buildRobot(urdfXml, srdfXml.empty() ? nullptr : &srdfXml, urdfName, srdfName);
+        const std::string base = options.baseDirectory.empty() ? "." : options.baseDirectory;
+        return buildRobot(urdfXml, srdfXml.empty() ? nullptr : &srdfXml, urdfName, srdfName, base, options);
+    }
+
+    std::vector<std::string> splitPackagePath(const std::string &text)
+    {
+        return detail::splitSearchPath(text);
     }
 }  // namespace burstar

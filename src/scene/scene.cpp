@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <memory>
+#include <stdexcept>
 
 #include <Eigen/Geometry>
 
@@ -181,20 +183,66 @@ namespace burstar
             field.expected("ADD or APPEND (REMOVE and MOVE are not supported)");
         }
 
-        void rejectNonPrimitiveShapes(const Field &object, const std::string &id, const std::string &key,
-                                      const std::string &kind)
+        /// A shape_msgs/Mesh: vertices as {x, y, z} maps or [x, y, z] lists (readPosition), triangles as
+        /// {vertex_indices: [a, b, c]} (the message's layout) or [a, b, c].
+        std::shared_ptr<const Mesh> readMesh(const Field &field)
         {
-            if (!object[key].optionalElements("a list of " + kind).empty())
-                object[key].fail("object '" + id + "': " + kind + " are not supported (expected primitives only)");
+            field.requireMap("a mesh (a map with vertices and triangles)");
+            const Field verticesField = field["vertices"];
+            const Field trianglesField = field["triangles"];
+            std::vector<Eigen::Vector3d> vertices;
+            for (const Field &vertex : verticesField.elements("a list of vertices"))
+            {
+                if (!vertex.present())
+                    vertex.expected("a vertex {x, y, z} or [x, y, z]");
+                vertices.push_back(readPosition(vertex));
+            }
+            std::vector<Mesh::Triangle> triangles;
+            for (const Field &triangle : trianglesField.elements("a list of triangles"))
+            {
+                const Field indicesField = triangle.isMap() ? triangle["vertex_indices"] : triangle;
+                const std::vector<Field> indices = indicesField.elements("three vertex indices [a, b, c]");
+                if (indices.size() != 3)
+                    indicesField.expected("three vertex indices [a, b, c]");
+                Mesh::Triangle corners;
+                for (int corner = 0; corner < 3; ++corner)
+                {
+                    const int index = indices[corner].integer();
+                    if (index < 0 || static_cast<std::size_t>(index) >= vertices.size())
+                        indices[corner].fail("expected a vertex index from 0 to " +
+                                             std::to_string(static_cast<long>(vertices.size()) - 1) + " (" +
+                                             std::to_string(vertices.size()) + " vertices), got " +
+                                             std::to_string(index));
+                    corners[corner] = static_cast<std::uint32_t>(index);
+                }
+                triangles.push_back(corners);
+            }
+            if (triangles.empty())
+                trianglesField.fail("expected at least one triangle");
+            try
+            {
+                return std::make_shared<const Mesh>(std::move(vertices), std::move(triangles));
+            }
+            catch (const std::invalid_argument &)
+            {
+                // Coordinates and indices were checked above: what is left is a mesh whose triangles all collapsed.
+                trianglesField.fail("expected at least one triangle with three distinct vertices");
+            }
+        }
+
+        void rejectPlanes(const Field &object, const std::string &id)
+        {
+            if (!object["planes"].optionalElements("a list of planes").empty())
+                object["planes"].fail("object '" + id + "': planes are not supported (expected primitives or meshes)");
         }
 
         void readCollisionObject(const Field &object, std::vector<Obstacle> &obstacles)
         {
-            object.requireMap("a collision object (a map with id, primitives and primitive_poses)");
+            object.requireMap("a collision object (a map with id, primitives and primitive_poses or meshes and "
+                              "mesh_poses)");
             const std::string id = object["id"].text();
             const Operation operation = readOperation(object["operation"]);
-            rejectNonPrimitiveShapes(object, id, "meshes", "meshes");
-            rejectNonPrimitiveShapes(object, id, "planes", "planes");
+            rejectPlanes(object, id);
             // header.frame_id is not resolved: every object is taken to be given in the planning frame, the
             // robot's root, which is what the data sets this library reads use.
 
@@ -208,9 +256,20 @@ namespace burstar
                 posesField.fail("expected one pose per primitive (" + std::to_string(primitives.size()) +
                                 " primitives, " + std::to_string(poses.size()) + " poses)");
 
+            const Field meshesField = object["meshes"];
+            const Field meshPosesField = object["mesh_poses"];
+            const std::vector<Field> meshes = meshesField.optionalElements("a list of meshes");
+            const std::vector<Field> meshPoses = meshPosesField.optionalElements("a list of poses");
+            if (meshPoses.size() != meshes.size())
+                meshPosesField.fail("expected one pose per mesh (" + std::to_string(meshes.size()) + " meshes, " +
+                                    std::to_string(meshPoses.size()) + " poses)");
+
             std::vector<Obstacle> shapes;
             for (std::size_t index = 0; index < primitives.size(); ++index)
                 shapes.push_back({id, readPrimitive(primitives[index], objectPose * readPose(poses[index]))});
+            for (std::size_t index = 0; index < meshes.size(); ++index)
+                shapes.push_back({id, Shape::triangleMesh(readMesh(meshes[index]),
+                                                          objectPose * readPose(meshPoses[index]))});
 
             // MoveIt replaces an existing object of the same id on ADD and extends it on APPEND.
             if (operation == Operation::Add)

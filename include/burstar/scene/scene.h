@@ -8,7 +8,7 @@
 
 namespace burstar
 {
-    /// One primitive of a world collision object, posed in the planning frame (the robot's root frame).
+    /// One primitive or mesh of a world collision object, posed in the planning frame (the robot's root frame).
     struct Obstacle
     {
         std::string id;  ///< the collision object's id; several primitives may share it
