@@ -1,5 +1,6 @@
 #include "burstar/collision/collision_world.h"
 #include "burstar/collision/fcl_geometry.h"
+#include "burstar/error.h"
 
 #include <algorithm>
 #include <atomic>
@@ -107,6 +108,18 @@ namespace burstar
     CollisionWorld::CollisionWorld(std::shared_ptr<const RobotModel> robot, const Scene &scene, Options options)
       : robot_(std::move(robot)), options_(options), id_(nextWorldId.fetch_add(1) + 1)
     {
+        // Robots and scenes carry meshes before the distances to them exist (issue 17, phase 2): refuse them here.
+        const std::string meshesNotYet = "mesh geometry is not supported by the collision checker yet (use spheres, "
+                                         "boxes or cylinders";
+        for (const Link &link : robot_->links())
+            for (const Shape &shape : link.shapes)
+                if (shape.type == ShapeType::Mesh)
+                    throw InputError("robot '" + robot_->name() + "'", "link '" + link.name + "' collision",
+                                     meshesNotYet + ", or make spheres of the meshes with burstar spherize)");
+        for (const Obstacle &obstacle : scene.obstacles)
+            if (obstacle.shape.type == ShapeType::Mesh)
+                throw InputError(scene.name.empty() ? "scene" : "scene '" + scene.name + "'",
+                                 "object '" + obstacle.id + "' meshes", meshesNotYet + ")");
         for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
         {
             const Shape &shape = scene.obstacles[i].shape;
