@@ -194,10 +194,12 @@ namespace burstar::bench
         };
     }  // namespace
 
-    Experiment::Experiment(BenchmarkConfig config) : config_(std::move(config))
+    Experiment::Experiment(BenchmarkConfig config, const RobotLoadOptions &robotLoading)
+      : config_(std::move(config))
     {
         ProblemOptions problemOptions;
         problemOptions.edgeResolution = config_.edgeResolution;
+        problemOptions.robot = robotLoading;
         problem_ = loadPlanningProblem(config_.robot, config_.srdf, config_.scene, config_.request, problemOptions);
         if (config_.dof && *config_.dof != problem_.robot->dof())
             throw InputError(config_.file, "problem.dof",

@@ -21,9 +21,10 @@ namespace burstar::bench
     class Experiment
     {
     public:
-        /// Loads the problem and allocates, configures and sets up every planner. A bad file, an unknown
-        /// planner parameter or a value a planner rejects is an InputError naming the config line and key.
-        explicit Experiment(BenchmarkConfig config);
+        /// Loads the problem (its robot's meshes found with robotLoading) and allocates, configures and sets up
+        /// every planner. A bad file, an unknown planner parameter or a value a planner rejects is an InputError
+        /// naming the config line and key.
+        explicit Experiment(BenchmarkConfig config, const RobotLoadOptions &robotLoading = {});
 
         const BenchmarkConfig &config() const
         {

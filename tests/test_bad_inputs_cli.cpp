@@ -84,15 +84,20 @@ namespace
         std::vector<std::string> named;             ///< stderr must name each (file, field, value)
     };
 
-    /// text with its one occurrence of from replaced by to; a row whose edit does not apply fails loudly rather
+    /// text with its one occurrence of from replaced by to; an edit that does not apply fails loudly rather
     /// than test the valid file.
-    std::string edited(const std::string &name, const std::string &from, const std::string &to)
+    std::string replacedOnce(std::string text, const std::string &from, const std::string &to)
     {
-        std::string text = validFiles().at(name);
         const std::size_t at = text.find(from);
         if (at == std::string::npos || text.find(from, at + 1) != std::string::npos)
-            throw std::logic_error("the edit '" + from + "' does not apply once to " + name);
+            throw std::logic_error("the edit '" + from + "' does not apply once");
         return text.replace(at, from.size(), to);
+    }
+
+    /// The valid file name with one edit.
+    std::string edited(const std::string &name, const std::string &from, const std::string &to)
+    {
+        return replacedOnce(validFiles().at(name), from, to);
     }
 
     std::vector<std::string> plan(const std::string &robot = kRobot, const std::string &scene = kScene,
@@ -144,6 +149,22 @@ namespace
         const std::string startNames = "name: [joint1, joint2]\n    header";
         const std::string goalJoint2 = "position: 0.3";
         const std::string longName(5000, 'a');
+        // A closed tetrahedron, and meshes broken in the ways a file can be.
+        const std::string tetrahedronStl =
+            "solid t\n"
+            "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0.05 0\nvertex 0.05 0 0\nendloop\nendfacet\n"
+            "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0.05 0 0\nvertex 0 0 0.05\nendloop\nendfacet\n"
+            "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 0.05\nvertex 0 0.05 0\nendloop\nendfacet\n"
+            "facet normal 0 0 0\nouter loop\nvertex 0.05 0 0\nvertex 0 0.05 0\nvertex 0 0 0.05\nendloop\nendfacet\n"
+            "endsolid t\n";
+        const auto robotWithMesh = [&](const std::string &mesh, const std::string &name, const std::string &text) {
+            auto files = robotWith(firstSphere, firstSphereAs(mesh));
+            if (!name.empty())
+                files[name] = text;
+            return files;
+        };
+        const std::string meshObject = "id: box1\n      meshes:\n        - vertices: [[0, 0, 0], [0.1, 0, 0], "
+                                       "[0, 0.1, 0]]\n          triangles: [[0, 1, 2]]\n";
 
         return {
             // ---- files that are not there or cannot be read
@@ -169,8 +190,31 @@ namespace
              plan("bad.urdf"), 1, {"bad.urdf", "link 'link1' collision", "nan"}},
             {"URDF: sphere without radius", robotWith(firstSphere, firstSphereAs("<sphere/>")), plan("bad.urdf"), 1,
              {"bad.urdf", "link 'link1' collision", "radius"}},
-            {"URDF: mesh collision geometry", robotWith(firstSphere, firstSphereAs("<mesh filename=\"link1.stl\"/>")),
-             plan("bad.urdf"), 1, {"bad.urdf", "link 'link1' collision", "mesh"}},
+            {"URDF: mesh file missing", robotWith(firstSphere, firstSphereAs("<mesh filename=\"link1.stl\"/>")),
+             plan("bad.urdf"), 1, {"bad.urdf", "link 'link1' collision mesh 'link1.stl'", "cannot read file"}},
+            {"URDF: mesh file that is no mesh", robotWithMesh("<mesh filename=\"link1.stl\"/>", "link1.stl", "hello"),
+             plan("bad.urdf"), 1, {"bad.urdf", "link 'link1' collision mesh 'link1.stl'", "assimp"}},
+            {"URDF: empty mesh file", robotWithMesh("<mesh filename=\"link1.stl\"/>", "link1.stl", ""),
+             plan("bad.urdf"), 1, {"bad.urdf", "link 'link1' collision mesh 'link1.stl'", "empty"}},
+            {"URDF: mesh with a NaN vertex",
+             robotWithMesh("<mesh filename=\"link1.obj\"/>", "link1.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"),
+             plan("bad.urdf"), 1, {"bad.urdf", "link 'link1' collision mesh 'link1.obj'", "vertex 1", "finite"}},
+            {"URDF: mesh face index out of range",
+             robotWithMesh("<mesh filename=\"link1.obj\"/>", "link1.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n"),
+             plan("bad.urdf"), 1, {"bad.urdf", "link 'link1' collision mesh 'link1.obj'", "index out of range"}},
+            {"URDF: zero mesh scale",
+             robotWithMesh("<mesh filename=\"link1.stl\" scale=\"1 0 1\"/>", "link1.stl", tetrahedronStl),
+             plan("bad.urdf"), 1, {"bad.urdf", "link 'link1' collision mesh 'link1.stl' scale", "non-zero"}},
+            {"URDF: mesh package not found",
+             robotWith(firstSphere, firstSphereAs("<mesh filename=\"package://arm_meshes/link1.stl\"/>")),
+             plus(plan("bad.urdf"), {"--package-path", "nowhere"}), 1,
+             {"bad.urdf", "link 'link1' collision mesh 'package://arm_meshes/link1.stl'", "package 'arm_meshes'",
+              "nowhere"}},
+            {"URDF: mesh collision geometry (the checker cannot measure meshes yet)",
+             robotWithMesh("<mesh filename=\"package://arm_meshes/link1.stl\"/>", "arm_meshes/link1.stl",
+                           tetrahedronStl),
+             plus(plan("bad.urdf"), {"--package-path", "."}), 1,
+             {"link 'link1' collision", "not supported by the collision checker yet", "burstar spherize"}},
             {"URDF: joint lower limit above upper",
              robotWith(joint1Limit, "<limit effort=\"30\" velocity=\"1.0\" lower=\"1\" upper=\"-1\" />\n"
                                     "    <parent link=\"base_link\"/>"),
@@ -242,9 +286,20 @@ namespace
              plan(kRobot, "bad.yaml"), 1, {"bad.yaml", "primitive_poses[0].position", "[x, y, z]"}},
             {"scene: unknown primitive type", sceneWith("type: box", "type: blob"), plan(kRobot, "bad.yaml"), 1,
              {"bad.yaml", "primitives[0].type", "blob"}},
-            {"scene: mesh object",
-             sceneWith("id: box1", "id: box1\n      meshes:\n        - {vertices: [], triangles: []}"),
-             plan(kRobot, "bad.yaml"), 1, {"bad.yaml", "collision_objects[0].meshes", "not supported"}},
+            {"scene: mesh without its pose", sceneWith("id: box1\n", meshObject), plan(kRobot, "bad.yaml"), 1,
+             {"bad.yaml", "collision_objects[0].mesh_poses", "one pose per mesh"}},
+            {"scene: mesh triangle index out of range",
+             sceneWith("id: box1\n", replacedOnce(meshObject, "[[0, 1, 2]]", "[{vertex_indices: [0, 1, 3]}]") +
+                                         "      mesh_poses: [{position: [0, 0, 0]}]\n"),
+             plan(kRobot, "bad.yaml"), 1,
+             {"bad.yaml", "collision_objects[0].meshes[0].triangles[0].vertex_indices[2]", "got 3"}},
+            {"scene: mesh vertex NaN",
+             sceneWith("id: box1\n", replacedOnce(meshObject, "[0.1, 0, 0]", "[0.1, .nan, 0]") +
+                                         "      mesh_poses: [{position: [0, 0, 0]}]\n"),
+             plan(kRobot, "bad.yaml"), 1, {"bad.yaml", "collision_objects[0].meshes[0].vertices[1][1]", "finite"}},
+            {"scene: mesh object (the checker cannot measure meshes yet)",
+             sceneWith("id: box1\n", meshObject + "      mesh_poses: [{position: [0, 0, 0]}]\n"),
+             plan(kRobot, "bad.yaml"), 1, {"object 'box1' meshes", "not supported by the collision checker yet"}},
             {"scene: one pose for no primitive",
              sceneWith("primitives: \n        - type: box\n          " + boxDimensions + "\n", "primitives: []\n"),
              plan(kRobot, "bad.yaml"), 1, {"bad.yaml", "primitive_poses", "one pose per primitive"}},
@@ -423,7 +478,10 @@ namespace
                 for (const auto &[name, text] : row.files)
                     files[name] = text;
                 for (const auto &[name, text] : files)
+                {
+                    fs::create_directories((rowDir / name).parent_path());
                     std::ofstream((rowDir / name).string(), std::ios::binary) << text;
+                }
 
                 const CliResult result = runCliIn(rowDir.string(), row.arguments, 120.0);
                 EXPECT_FALSE(result.hung) << "still running after 120 s";

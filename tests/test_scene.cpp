@@ -435,10 +435,10 @@ namespace
              "world: {collision_objects: [{id: c, primitives: [{type: torus, dimensions: [1]}], "
              "primitive_poses: [{}]}]}\n",
              {box + ".primitives[0].type", "'torus'"}},
-            {"mesh", FileKind::Scene,
+            {"empty mesh", FileKind::Scene,
              "world: {collision_objects: [{id: bunny, meshes: [{vertices: [], triangles: []}], "
              "mesh_poses: [{}]}]}\n",
-             {box + ".meshes", "bunny", "meshes are not supported"}},
+             {box + ".meshes[0].triangles", "at least one triangle"}},
             {"plane", FileKind::Scene,
              "world: {collision_objects: [{id: floor, planes: [{coef: [0, 0, 1, 0]}], plane_poses: [{}]}]}\n",
              {box + ".planes", "floor", "planes are not supported"}},

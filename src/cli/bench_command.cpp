@@ -22,6 +22,7 @@
 #include "benchmark_runner.h"
 #include "burstar/error.h"
 #include "commands.h"
+#include "options.h"
 
 namespace fs = boost::filesystem;
 
@@ -37,6 +38,7 @@ namespace burstar::cli
         const char *const kBenchUsage =
             "usage: burstar bench CONFIG.cfg [CONFIG.cfg ...] [--runs N] [--out DIR] [--shard K/N]\n"
             "                     [--no-db] [--no-report] [--seed S] [--dry-run] [--verbose]\n"
+            "                     [--package-path DIR[:DIR...]]\n"
             "\n"
             "Runs each config (OMPL.app benchmark .cfg layout; docs/benchmark.md lists the keys) as one\n"
             "experiment with ompl::tools::Benchmark: every planner on the same problem, validity checker and\n"
@@ -54,6 +56,9 @@ namespace burstar::cli
             "  --seed S      OMPL's random seed (S + K for shard K); default: OMPL picks one\n"
             "  --dry-run     load and check every config, print what would run, and stop\n"
             "  --verbose     keep OMPL's informational messages\n"
+            "  --package-path DIR[:DIR...]\n"
+            "                directories to find the packages of package://NAME/... mesh names in\n"
+            "                (repeatable; searched before ROS_PACKAGE_PATH)\n"
             "  --help        this text\n"
             "\n"
             "Progress goes to stderr. SIGINT or SIGTERM stops after the current run and still writes the log,\n"
@@ -184,6 +189,7 @@ namespace burstar::cli
         bool dryRun = false;
         bool haveSeed = false;
         unsigned long seed = 0;
+        std::vector<std::string> packagePaths;
         for (int i = 1; i < argc; ++i)
         {
             const std::string arg = argv[i];
@@ -225,6 +231,8 @@ namespace burstar::cli
                 verbose = true;
             else if (arg == "--dry-run")
                 dryRun = true;
+            else if (arg == "--package-path")
+                packagePaths.push_back(value());
             else if (!arg.empty() && arg[0] == '-')
                 throw UsageError("unknown option '" + arg + "' (see burstar bench --help)");
             else
@@ -244,7 +252,8 @@ namespace burstar::cli
         std::map<std::string, std::string> logOwner;
         for (const std::string &file : configFiles)
         {
-            auto experiment = std::make_unique<bench::Experiment>(bench::loadBenchmarkConfig(file));
+            auto experiment = std::make_unique<bench::Experiment>(bench::loadBenchmarkConfig(file),
+                                                                  robotLoadOptions(packagePaths));
             const std::string log = bench::logFilePath(experiment->config(), options);
             const auto [owner, fresh] = logOwner.emplace(log, file);
             if (!fresh)

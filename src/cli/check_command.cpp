@@ -21,6 +21,7 @@
 #include "burstar/scene/scene.h"
 #include "commands.h"
 #include "json.h"
+#include "options.h"
 
 namespace burstar::cli
 {
@@ -28,6 +29,7 @@ namespace burstar::cli
     {
         const char *const kCheckUsage =
             "usage: burstar check --robot URDF [--srdf SRDF] --scene SCENE.yaml --state Q\n"
+            "                     [--package-path DIR[:DIR...]]\n"
             "\n"
             "Checks one configuration: validity (joint limits, contact with the world, self-contact), exact\n"
             "clearance, each link's distance to the world and the joints' enclosing radii. Prints JSON:\n"
@@ -37,6 +39,9 @@ namespace burstar::cli
             "options:\n"
             "  --robot URDF   robot description (sphere, box and cylinder collision geometry)\n"
             "  --srdf SRDF    planning group and disabled self-collision pairs (optional)\n"
+            "  --package-path DIR[:DIR...]\n"
+            "                 directories to find the packages of package://NAME/... mesh names in\n"
+            "                 (repeatable; searched before ROS_PACKAGE_PATH)\n"
             "  --scene FILE   MoveIt PlanningScene YAML\n"
             "  --state Q      joint values in chain order (rad, m), separated by commas or spaces\n"
             "  --help         this text\n";
@@ -78,7 +83,8 @@ namespace burstar::cli
     int runCheck(int argc, char **argv)
     {
         std::map<std::string, std::string> values;
-        const std::vector<std::string> known = {"--robot", "--srdf", "--scene", "--state"};
+        const std::vector<std::string> known = {"--robot", "--srdf", "--scene", "--state", "--package-path"};
+        std::vector<std::string> packagePaths;
         for (int i = 1; i < argc; ++i)
         {
             std::string argument = argv[i];
@@ -105,6 +111,8 @@ namespace burstar::cli
                     throw UsageError("option " + argument + " needs a value");
                 value = argv[++i];
             }
+            if (argument == "--package-path")
+                packagePaths.push_back(value);
             values[argument] = value;
         }
         for (const char *required : {"--robot", "--scene", "--state"})
@@ -114,7 +122,8 @@ namespace burstar::cli
         // Library chatter would mix with the JSON on stdout.
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
-        const auto robot = loadRobot(values["--robot"], values.count("--srdf") ? values["--srdf"] : "");
+        const auto robot = loadRobot(values["--robot"], values.count("--srdf") ? values["--srdf"] : "",
+                                     robotLoadOptions(packagePaths));
         const Scene scene = loadScene(values["--scene"]);
         const std::vector<double> q = parseState(values["--state"], *robot);
 

@@ -85,4 +85,13 @@ namespace burstar::cli
             throw InputError("command line", option, expected + ", got '" + text + "'");
         return value;
     }
+
+    RobotLoadOptions robotLoadOptions(const std::vector<std::string> &packagePaths)
+    {
+        RobotLoadOptions options;
+        for (const std::string &value : packagePaths)
+            for (const std::string &directory : splitPackagePath(value))
+                options.packagePath.push_back(directory);
+        return options;
+    }
 }  // namespace burstar::cli

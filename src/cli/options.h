@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "burstar/robot/urdf_loader.h"
+
 namespace burstar::cli
 {
     struct OptionSpec
@@ -38,4 +40,7 @@ namespace burstar::cli
 
     /// A number from the command line, or an InputError on that option saying what was expected.
     double parseNumber(const std::string &text, const std::string &option, const std::string &expected);
+
+    /// The robot loader's options from the values of --package-path (each DIR[:DIR...], in the order given).
+    RobotLoadOptions robotLoadOptions(const std::vector<std::string> &packagePaths);
 }  // namespace burstar::cli

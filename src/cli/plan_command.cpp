@@ -29,7 +29,7 @@ namespace burstar::cli
         const char *const kPlanUsage =
             "usage: burstar plan --robot URDF [--srdf SRDF] --scene SCENE.yaml --request REQUEST.yaml\n"
             "                    [--planner NAME] [--set KEY=VALUE ...] [--time SECONDS] [--json FILE]\n"
-            "                    [--svg FILE]\n"
+            "                    [--svg FILE] [--package-path DIR[:DIR...]]\n"
             "\n"
             "Solves one planning problem and prints a JSON object:\n"
             "  {\"planner\", \"status\", \"solved\", \"first_solution_time\", \"first_solution_expansions\",\n"
@@ -43,6 +43,8 @@ namespace burstar::cli
             "options:\n"
             "  --robot URDF      robot description\n"
             "  --srdf SRDF       planning group and disabled self-collision pairs (optional)\n"
+            "  --package-path D  directories to find the packages of package://NAME/... mesh names in\n"
+            "                    (colon-separated, repeatable; searched before ROS_PACKAGE_PATH)\n"
             "  --scene FILE      MoveIt PlanningScene YAML\n"
             "  --request FILE    MoveIt MotionPlanRequest YAML (start state, joint goal)\n"
             "  --planner NAME    BurARAstar (default), LatticeARAstar, or an OMPL geometric planner by class\n"
@@ -167,7 +169,7 @@ namespace burstar::cli
         Options options;
         if (!options.parse(argc, argv,
                            {{"--robot"}, {"--srdf"}, {"--scene"}, {"--request"}, {"--planner"},
-                            {"--set", true}, {"--time"}, {"--json"}, {"--svg"}},
+                            {"--set", true}, {"--time"}, {"--json"}, {"--svg"}, {"--package-path", true}},
                            "plan"))
         {
             std::cout << kPlanUsage;
@@ -178,8 +180,11 @@ namespace burstar::cli
         options.require({"--robot", "--scene", "--request"}, "plan");
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
+        ProblemOptions problemOptions;
+        problemOptions.robot = robotLoadOptions(options.all("--package-path"));
         PlanningProblem problem = loadPlanningProblem(options.get("--robot"), options.get("--srdf"),
-                                                      options.get("--scene"), options.get("--request"));
+                                                      options.get("--scene"), options.get("--request"),
+                                                      problemOptions);
         const double requestTime = problem.request.allowedPlanningTime;
         double timeLimit = requestTime > 0.0 ? requestTime : kDefaultTime;
         if (options.has("--time"))

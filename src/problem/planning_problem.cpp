@@ -185,7 +185,7 @@ namespace burstar
     PlanningProblem loadPlanningProblem(const std::string &urdf, const std::string &srdf, const std::string &scene,
                                         const std::string &request, const ProblemOptions &options)
     {
-        auto robot = loadRobot(urdf, srdf);
+        auto robot = loadRobot(urdf, srdf, options.robot);
         Scene world = loadScene(scene);
         PlanRequest planRequest = loadRequest(request);
         return makePlanningProblem(std::move(robot), std::move(world), std::move(planRequest), options, request);

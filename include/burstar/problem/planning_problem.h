@@ -8,6 +8,7 @@
 
 #include "burstar/collision/clearance_checker.h"
 #include "burstar/robot/robot_model.h"
+#include "burstar/robot/urdf_loader.h"
 #include "burstar/scene/scene.h"
 
 namespace burstar
@@ -22,6 +23,8 @@ namespace burstar
         /// shares it. 0.5 deg makes solution paths pass a finer re-check on the paper's scenes.
         double edgeResolution{0.5 * 3.14159265358979323846 / 180.0};
         ClearanceValidityChecker::Options checker{};
+        /// Where loadPlanningProblem finds the robot's mesh files (package:// search path).
+        RobotLoadOptions robot{};
     };
 
     /// Robot, scene and request made into an OMPL problem: state space, validity checker, motion-validation
