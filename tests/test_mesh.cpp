@@ -95,13 +95,38 @@ TEST(Mesh, ClosednessNeedsEveryEdgeTwiceInOppositeDirections)
     open.triangles.pop_back();
     EXPECT_FALSE(open.mesh().closed());
 
+    TriangleSoup fin = boxMesh({1.0, 1.0, 1.0});
+    fin.vertices.emplace_back(0.0, 0.0, 3.0);
+    fin.triangles.push_back({4, 5, 8});  // a third triangle on the edge between corners 4 and 5
+    EXPECT_FALSE(fin.mesh().closed()) << "an edge shared by three triangles";
+    EXPECT_FALSE(fin.mesh().contains(Eigen::Vector3d::Zero()));
+}
+
+TEST(Mesh, TrianglesAreTurnedToAgreeAndFaceOutwards)
+{
+    // A triangle facing inwards is turned round: the surface is still watertight.
     TriangleSoup flipped = boxMesh({1.0, 1.0, 1.0});
     std::swap(flipped.triangles[3][1], flipped.triangles[3][2]);
-    EXPECT_FALSE(flipped.mesh().closed()) << "one triangle facing inwards";
+    const Mesh repaired = flipped.mesh();
+    EXPECT_TRUE(repaired.closed());
+    EXPECT_NEAR((TriangleSoup{repaired.vertices(), repaired.triangles()}.signedVolume()), 1.0, 1e-12);
 
-    TriangleSoup doubled = boxMesh({1.0, 1.0, 1.0});
-    doubled.triangles.push_back(doubled.triangles[0]);
-    EXPECT_FALSE(doubled.mesh().closed()) << "an edge shared by three triangles";
+    // All inside out: turned outwards.
+    TriangleSoup inverted = notchedBlockMesh();
+    for (auto &t : inverted.triangles)
+        std::swap(t[1], t[2]);
+    const Mesh outwards = inverted.mesh();
+    EXPECT_TRUE(outwards.closed());
+    EXPECT_NEAR((TriangleSoup{outwards.vertices(), outwards.triangles()}.signedVolume()), 2.5, 1e-12);
+
+    // Double-sided faces, as OMPL.app's COLLADA files have them: each triangle twice, once per side.
+    TriangleSoup twoSided = boxMesh({1.0, 1.0, 1.0});
+    const std::size_t faces = twoSided.triangles.size();
+    for (std::size_t t = 0; t < faces; ++t)
+        twoSided.triangles.push_back({twoSided.triangles[t][0], twoSided.triangles[t][2], twoSided.triangles[t][1]});
+    const Mesh single = twoSided.mesh();
+    EXPECT_EQ(single.triangles().size(), faces);
+    EXPECT_TRUE(single.closed());
 
     EXPECT_TRUE(cylinderMesh(0.1, 0.4, 24).mesh().closed());
     EXPECT_TRUE(notchedBlockMesh().mesh().closed());
@@ -310,7 +335,11 @@ TEST_F(MeshFiles, OmplAppWorldsFitTheirConfigsVolumeInAssimpsFrame)
         const auto robot = loadMesh(folder + "/" + name + ".dae");
         EXPECT_GT(robot->triangles().size(), 10u) << name;
         EXPECT_GT(robot->boundingSphere().radius, 0.0) << name;
+        // Every face is in the file twice, once per side; counted once, the robots are closed solids.
+        EXPECT_TRUE(robot->closed()) << name;
     }
+    EXPECT_TRUE(loadMesh(folder + "/Home_env.dae")->closed());
+    EXPECT_FALSE(asStored->closed()) << "Easy's world has edges of one triangle and edges of three";
 }
 
 TEST_F(MeshFiles, BadFilesAreInputErrorsNamingTheFile)

@@ -15,6 +15,7 @@ namespace burstar::cli
             {"plan", "solve one problem with one planner, print the result as JSON", runPlan},
             {"bench", "benchmark planners head to head from .cfg files: logs, database, report", runBench},
             {"report", "the report (and with --rebuild the database) of a bench output directory", runReport},
+            {"spherize", "a URDF whose mesh collision geometry is replaced by spheres covering it", runSpherize},
         };
         return all;
     }

@@ -41,4 +41,5 @@ namespace burstar::cli
     int runPlan(int argc, char **argv);
     int runBench(int argc, char **argv);
     int runReport(int argc, char **argv);
+    int runSpherize(int argc, char **argv);
 }  // namespace burstar::cli

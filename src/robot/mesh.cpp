@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bounding_sphere.h"
+#include "mesh_repair.h"
 
 namespace burstar
 {
@@ -128,6 +129,9 @@ namespace burstar
         }
         if (triangles_.empty())
             throw std::invalid_argument("burstar::Mesh: no triangle with three distinct vertices");
+
+        detail::removeDuplicateTriangles(triangles_);
+        detail::orientConsistently(vertices_, triangles_);
 
         // Closed: each directed edge occurs once and its reverse occurs once.
         std::vector<std::uint64_t> edges;

@@ -19,8 +19,11 @@ namespace burstar
     /// from outside when the mesh bounds a solid. Immutable once built; shapes share one mesh through
     /// std::shared_ptr<const Mesh>, and every query is const and thread-safe.
     ///
-    /// Construction merges vertices with identical coordinates (STL files repeat every corner per triangle) and
-    /// drops triangles that name one vertex twice (they have no area); the queries answer for what is left.
+    /// Construction merges vertices with identical coordinates (STL files repeat every corner per triangle),
+    /// drops triangles that name one vertex twice (they have no area), vertices no triangle uses, and all but
+    /// one of triangles with the same three vertices (double-sided files list each face once per side), and
+    /// turns triangles so that neighbours agree and each connected part encloses a positive volume. The queries
+    /// answer for what is left.
     class Mesh
     {
     public:
@@ -40,8 +43,9 @@ namespace burstar
         double originRadius() const { return originRadius_; }
         const Eigen::AlignedBox3d &bounds() const { return bounds_; }
 
-        /// True when every edge is shared by exactly two triangles that traverse it in opposite directions: the
-        /// surface is watertight and consistently oriented, so it bounds a solid and contains() applies.
+        /// True when every edge is shared by exactly two triangles that traverse it in opposite directions (after
+        /// the clean-up above): the surface is watertight and orientable, so it bounds a solid and contains()
+        /// applies.
         bool closed() const { return closed_; }
 
         /// The largest distance from the line through a with unit direction u of any point of the mesh placed at
