@@ -1,6 +1,8 @@
-// URDF + SRDF loader (parseRobot). An input is a URDF, optionally followed by kSrdfSeparator and an SRDF. A robot
-// that loads is also put through forward kinematics and the enclosing radii, which take every number the file
-// gave. InputError is the expected answer to a bad file; anything else escaping, or any sanitizer report, is a bug.
+// URDF + SRDF loader (parseRobot). An input is a URDF, optionally followed by kSrdfSeparator and an SRDF; relative
+// mesh names and package://fuzz_meshes/ resolve to the small meshes of fuzz::meshDirectory(). A robot that loads is
+// also put through forward kinematics and the enclosing radii, which take every number the file gave (every mesh
+// vertex among them), and each mesh through its inside test. InputError is the expected answer to a bad file;
+// anything else escaping, or any sanitizer report, is a bug.
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -12,6 +14,7 @@
 extern "C" int LLVMFuzzerInitialize(int *, char ***)
 {
     burstar::fuzz::quietLibraries();
+    burstar::fuzz::meshDirectory();
     return 0;
 }
 
@@ -25,7 +28,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     std::shared_ptr<const burstar::RobotModel> robot;
     try
     {
-        robot = burstar::parseRobot(urdf, srdf, "fuzz.urdf", "fuzz.srdf");
+        burstar::RobotLoadOptions options;
+        options.baseDirectory = burstar::fuzz::meshDirectory();
+        options.packagePath = {burstar::fuzz::meshDirectory()};
+        options.useRosPackagePath = false;
+        robot = burstar::parseRobot(urdf, srdf, "fuzz.urdf", "fuzz.srdf", options);
     }
     catch (const burstar::InputError &)
     {
@@ -38,5 +45,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     std::vector<double> jointRadii(robot->dof());
     std::vector<double> linkRadii(robot->dof() * robot->linkCount());
     robot->enclosingRadii(poses.data(), jointRadii.data(), linkRadii.data());
+    for (const burstar::Link &link : robot->links())
+        for (const burstar::Shape &shape : link.shapes)
+            if (shape.mesh)
+                shape.mesh->distanceToSolid(shape.mesh->boundingSphere().centre);
     return 0;
 }

@@ -1,6 +1,8 @@
-// MoveIt PlanningScene YAML (parseScene). A scene that loads is also handed to the clearance checker with the
-// planar 2-DoF arm, and one state is measured against it: the checker takes every shape and pose the file gave.
-// InputError is the expected answer to a bad file; anything else escaping, or any sanitizer report, is a bug.
+// MoveIt PlanningScene YAML (parseScene). A scene that loads has its meshes queried (inside test, distance, farthest
+// vertex from a line) and is handed to the clearance checker with the planar 2-DoF arm, and one state is measured
+// against it: the checker takes every shape and pose the file gave (it refuses meshes with an InputError until it
+// measures them). InputError is the expected answer to a bad file; anything else escaping, or any sanitizer report,
+// is a bug.
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 
@@ -28,9 +30,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     {
         return 0;
     }
+    for (const burstar::Obstacle &obstacle : scene.obstacles)
+        if (const auto &mesh = obstacle.shape.mesh)
+        {
+            const Eigen::Vector3d probe = mesh->boundingSphere().centre;
+            mesh->distanceToSolid(probe);
+            mesh->farthestFromLine(obstacle.shape.pose, probe, Eigen::Vector3d::UnitZ());
+        }
     const auto robot = burstar::fuzz::planarRobot();
     auto si = std::make_shared<ompl::base::SpaceInformation>(burstar::makeJointStateSpace(*robot));
-    const burstar::ClearanceValidityChecker checker(si, robot, scene);
+    std::unique_ptr<burstar::ClearanceValidityChecker> made;
+    try
+    {
+        made = std::make_unique<burstar::ClearanceValidityChecker>(si, robot, scene);
+    }
+    catch (const burstar::InputError &)
+    {
+        return 0;
+    }
+    const burstar::ClearanceValidityChecker &checker = *made;
     ompl::base::ScopedState<> state(si->getStateSpace());
     const double q[2] = {0.5, -0.3};
     checker.jointMap().fromVector(q, state.get());

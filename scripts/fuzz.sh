@@ -3,7 +3,7 @@
 # UndefinedBehaviorSanitizer, and runs each for FUZZ_SECONDS (default 25) over a seed corpus of the real files in
 # configs/ and ../shared/datasets. Fails on the first crash, sanitizer report, escaped exception (anything but
 # burstar::InputError), input slower than 10 s or leak; the reproducer is kept in BUILD/findings/ and can be
-# replayed with BUILD/fuzz/fuzz_<target> FILE.
+# replayed with BUILD/fuzz/fuzz_<target> FILE. fuzz/seeds/ adds seeds for what no real file holds yet (meshes).
 # FUZZ_BUILD_DIR (default build-fuzz), FUZZ_CXX (default clang++-14), FUZZ_TARGETS (default all four) override.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,7 +21,7 @@ cmake --build "$build_dir" -j"${JOBS:-2}" --target fuzz_targets
 seeds=$build_dir/seeds
 rm -rf "$seeds"
 mkdir -p "$seeds"/{robot,scene,request,bench_config} "$build_dir/findings"
-roots=(configs)
+roots=(configs fuzz/seeds)
 [[ -d $shared/datasets ]] && roots+=("$shared/datasets" "$shared/robots")
 n=0
 while IFS= read -r -d '' file; do

@@ -105,16 +105,20 @@ namespace burstar::detail
         }
 
         /// The smallest ball of points[0, count) with support[0, size) on its boundary; recursion depth <= 4.
-        Ball welzl(const std::vector<Eigen::Vector3d> &points, std::size_t count, Eigen::Vector3d *support, int size)
+        /// Each call spends one unit of budget; at 0 it gives up (rounding can make supports that never hold
+        /// the rest, and then the recursion would take the fourth power of the points' number).
+        Ball welzl(const std::vector<Eigen::Vector3d> &points, std::size_t count, Eigen::Vector3d *support, int size,
+                   std::size_t &budget)
         {
             Ball ball = ballOfSupport(support, size);
-            if (size == 4)
+            if (size == 4 || budget == 0)
                 return ball;
-            for (std::size_t i = 0; i < count; ++i)
+            --budget;
+            for (std::size_t i = 0; i < count && budget > 0; ++i)
                 if (!ball.holds(points[i]))
                 {
                     support[size] = points[i];
-                    ball = welzl(points, i, support, size + 1);
+                    ball = welzl(points, i, support, size + 1, budget);
                 }
             return ball;
         }
@@ -136,9 +140,21 @@ namespace burstar::detail
         std::mt19937 rng(12345);
         std::shuffle(points.begin(), points.end(), rng);
         Eigen::Vector3d support[4];
-        const Ball ball = welzl(points, points.size(), support, 0);
+        // Expected calls are a few per point; a hundred times that means rounding is in the way: then the box's
+        // centre, whose ball is at most sqrt(3) times as large.
+        std::size_t budget = 100 * points.size() + 1000;
+        const Ball ball = welzl(points, points.size(), support, 0, budget);
         BoundingSphere result;
-        result.centre = ball.centre.allFinite() ? ball.centre : points.front();
+        if (budget > 0 && ball.centre.allFinite())
+            result.centre = ball.centre;
+        else
+        {
+            Eigen::AlignedBox3d box;
+            box.setEmpty();
+            for (const Eigen::Vector3d &point : points)
+                box.extend(point);
+            result.centre = box.center();
+        }
         result.radius = coveringRadius(result.centre, points);
         return result;
     }

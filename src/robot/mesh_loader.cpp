@@ -79,7 +79,12 @@ namespace burstar
                     if (!local.allFinite())
                         throw InputError(path_, meshField + " vertex " + std::to_string(v),
                                          "finite coordinates, got " + coordinatesText(p.x, p.y, p.z));
-                    vertices.push_back(linear * local + offset);
+                    const Eigen::Vector3d placed = linear * local + offset;
+                    if (!placed.allFinite())
+                        throw InputError(path_, meshField + " vertex " + std::to_string(v),
+                                         "finite coordinates once scaled and placed by the node transforms, got " +
+                                             coordinatesText(placed.x(), placed.y(), placed.z()));
+                    vertices.push_back(placed);
                 }
                 for (unsigned f = 0; f < mesh.mNumFaces; ++f)
                 {
