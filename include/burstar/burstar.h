@@ -10,5 +10,8 @@
 #include "burstar/planners/bur_arastar.h"
 #include "burstar/planners/lattice_arastar.h"
 #include "burstar/problem/planning_problem.h"
+#include "burstar/robot/mesh_loader.h"
+#include "burstar/robot/sphere_cover.h"
+#include "burstar/robot/spherize.h"
 #include "burstar/robot/urdf_loader.h"
 #include "burstar/scene/scene.h"
