@@ -211,6 +211,10 @@ namespace burstar::bench
             ob::PlannerPtr planner = allocatePlanner(instance.type, si);
             if (!instance.name.empty())
                 planner->setName(instance.name);
+            // The request's workspace box for the ARA* planners' voxel field; the config may replace it.
+            if (auto *arastar = dynamic_cast<ARAStarPlanner *>(planner.get());
+                arastar && !problem_.request.workspace.empty())
+                arastar->setWorkspace(problem_.request.workspace);
             bool setOthers = false;
             for (const PlannerParameter &parameter : instance.parameters)
             {

@@ -89,6 +89,14 @@ namespace burstar::cli
                 throw InputError("command line", "--set " + key, "a valid value, got '" + value + "'" + why);
         }
 
+        // The request's workspace box for the ARA* planners' voxel field (clearance_model = voxel), before the
+        // --set options, which may replace it.
+        void giveWorkspace(ob::Planner &planner, const PlanningProblem &problem)
+        {
+            if (auto *arastar = dynamic_cast<ARAStarPlanner *>(&planner); arastar && !problem.request.workspace.empty())
+                arastar->setWorkspace(problem.request.workspace);
+        }
+
         // One run of an ARA* planner for a C-space panel of the --svg picture: a problem definition of its own on
         // the plan's space information, the settings that planner has, the expansions recorded.
         SearchPicture searchForPicture(const PlanningProblem &problem, const std::string &plannerName,
@@ -97,6 +105,7 @@ namespace burstar::cli
         {
             const ob::SpaceInformationPtr &si = problem.setup->getSpaceInformation();
             const ob::PlannerPtr planner = allocatePlanner(plannerName, si);
+            giveWorkspace(*planner, problem);
             for (const std::string &setting : settings)
                 if (planner->params().hasParam(setting.substr(0, setting.find('='))))
                     applySetting(*planner, setting);
@@ -193,6 +202,7 @@ namespace burstar::cli
         auto &setup = *problem.setup;
         const std::string plannerName = options.get("--planner", "BurARAstar");
         const ob::PlannerPtr planner = allocatePlanner(plannerName, setup.getSpaceInformation());
+        giveWorkspace(*planner, problem);
         for (const std::string &setting : options.all("--set"))
             applySetting(*planner, setting);
         setup.setPlanner(planner);

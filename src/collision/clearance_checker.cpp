@@ -51,6 +51,7 @@ namespace burstar
       , map_(si->getStateSpace())
       , plainRealVector_(typeid(*si->getStateSpace()) == typeid(ob::RealVectorStateSpace))
       , options_(options)
+      , scene_(scene)
     {
         if (!robot_)
             throw ompl::Exception("ClearanceValidityChecker: no robot model");

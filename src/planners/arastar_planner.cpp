@@ -47,7 +47,7 @@ namespace burstar
         graphOptions_.resolution = 8.0 * kDegree;
 
         declareParam<std::string>("preset", this, &ARAStarPlanner::setPreset, &ARAStarPlanner::getPreset,
-                                  "default,paper");
+                                  "default,paper,authors");
         declareParam<double>("epsilon", this, &ARAStarPlanner::setEpsilon, &ARAStarPlanner::getEpsilon,
                              "1.:1.:100.");
         declareParam<double>("delta_epsilon", this, &ARAStarPlanner::setDeltaEpsilon,
@@ -75,6 +75,7 @@ namespace burstar
         planner_params::declareWholeNumber<unsigned long>(
             *this, "max_states", [this](unsigned long count) { setMaxStates(count); },
             [this] { return getMaxStates(); }, 0ul);
+        declareEmulationParams();
 
         addPlannerProgressProperty("best cost REAL", [this] { return toString(bestCost_.load()); });
         addPlannerProgressProperty("epsilon REAL", [this] { return toString(epsilon_.load()); });
@@ -171,18 +172,23 @@ namespace burstar
 
     void ARAStarPlanner::setPreset(const std::string &preset)
     {
-        if (preset != "default" && preset != "paper")
-            throw ompl::Exception(getName() + ": preset: expected 'default' or 'paper', got '" + preset + "'");
-        const bool paper = preset == "paper";
+        if (preset != "default" && preset != "paper" && preset != "authors")
+            throw ompl::Exception(getName() + ": preset: expected 'default', 'paper' or 'authors', got '" + preset +
+                                  "'");
+        // paper: the authors' search on burstar's geometry; authors: their collision model and lattice too.
+        const bool paper = preset != "default";
+        const bool authors = preset == "authors";
         preset_ = preset;
-        searchOptions_.tieBreak = paper ? ARAStar::TieBreak::None : ARAStar::TieBreak::SmallerHeuristic;
-        searchOptions_.truncateInflatedHeuristic = paper;
-        graphOptions_.edgeCost = paper ? EdgeCost::AuthorsL1 : EdgeCost::Euclidean;
-        heuristicScale_ = paper ? 1000.0 : 1.0;
+        setCosts(paper ? "authors" : "euclidean");
+        setTies(paper ? "smpl" : "smaller_h");
         if (paper)
             useExperience_ = false;
-        truncateHeuristic_ = paper;
-        applyPreset(paper);
+        setIncons(authors ? "smpl" : "once");
+        graphOptions_.lattice = authors ? JointLattice::Identity::FirstState : JointLattice::Identity::AnchoredGrid;
+        collision_.voxel = authors;
+        collision_.waypointEdges = authors;
+        collision_.baseRadius = 0.0;
+        applyPreset(preset);
     }
 
     void ARAStarPlanner::setup()
@@ -190,6 +196,7 @@ namespace burstar
         Planner::setup();
         map_ = std::make_unique<JointVectorMap>(si_->getStateSpace());
         releaseSearch();
+        ensureSearchSpace();
         if (pdef_)
         {
             if (pdef_->hasOptimizationObjective())
@@ -278,8 +285,9 @@ namespace burstar
 
         const std::vector<double> startValues = map_->toVector(start);
         // Made here rather than in setup() so that parameters changed between solves take effect.
+        ensureSearchSpace();
         generator_ = makeSuccessorGenerator();
-        graph_ = std::make_unique<JointLatticeGraph>(si_, *map_, *generator_);
+        graph_ = std::make_unique<JointLatticeGraph>(searchSi_, *map_, *generator_);
         graph_->reset(startValues.data(), targets, graphOptions_, std::move(inRegion));
         heuristic_.reset();
         guideTime_ = 0.0;
@@ -291,7 +299,7 @@ namespace burstar
             const auto started = std::chrono::steady_clock::now();
             const double limit = std::min(planningTime_, guideTimeLimit_);
             const auto stop = [&] { return ptc() || secondsSince(started) >= limit; };
-            const auto guide = findGuidePath(si_, *map_, startValues, targets.front(), seed_, stop);
+            const auto guide = findGuidePath(searchSi_, *map_, startValues, targets.front(), seed_, stop);
             guideTime_ = secondsSince(started);
             if (guide.empty())
                 OMPL_WARN("%s: no guide path found in %.3f s: using the joint-distance heuristic",
@@ -456,6 +464,19 @@ namespace burstar
         data.properties["experience weight REAL"] = toString(experienceWeightUsed_);
         data.properties["search exhausted BOOLEAN"] = exhausted_ ? "1" : "0";
         data.properties["memory limit reached BOOLEAN"] = memoryLimitHit_ ? "1" : "0";
+    }
+
+    std::vector<std::vector<double>> ARAStarPlanner::expansionSequence() const
+    {
+        std::vector<std::vector<double>> states;
+        if (!search_ || !graph_)
+            return states;
+        for (const StateId id : search_->expansionSequence())
+        {
+            const double *v = graph_->lattice().values(id);
+            states.emplace_back(v, v + graph_->lattice().dimension());
+        }
+        return states;
     }
 
     std::vector<std::vector<double>> ARAStarPlanner::expandedStates() const

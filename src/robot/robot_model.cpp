@@ -176,26 +176,41 @@ namespace burstar
         return -1;
     }
 
+    void RobotModel::forwardKinematics(const double *q, Eigen::Isometry3d *poses, std::size_t firstChanged) const
+    {
+        if (firstChanged >= joints_.size())
+            return;
+        const std::size_t linkCount = links_.size();
+        for (auto k = std::size_t(joints_[firstChanged].link); k < linkCount; ++k)
+        {
+            if (!moves(firstChanged, k))
+                continue;
+            placeLink(k, q, poses);
+        }
+    }
+
     void RobotModel::forwardKinematics(const double *q, Eigen::Isometry3d *poses) const
     {
-        const std::size_t linkCount = links_.size();
-        for (std::size_t k = 0; k < linkCount; ++k)
-        {
-            const Link &link = links_[k];
-            Eigen::Isometry3d &pose = poses[k];
-            if (link.parent < 0)
-                pose = link.origin;
-            else
-                pose = poses[link.parent] * link.origin;
-            if (link.joint < 0)
-                continue;
-            const Joint &joint = joints_[link.joint];
-            const double position = q[link.joint];
-            if (joint.type == JointType::Prismatic)
-                pose.translation() += pose.linear() * (position * joint.axis);
-            else
-                rotateAboutLocalAxis(pose, joint.axis, position);
-        }
+        for (std::size_t k = 0; k < links_.size(); ++k)
+            placeLink(k, q, poses);
+    }
+
+    void RobotModel::placeLink(std::size_t k, const double *q, Eigen::Isometry3d *poses) const
+    {
+        const Link &link = links_[k];
+        Eigen::Isometry3d &pose = poses[k];
+        if (link.parent < 0)
+            pose = link.origin;
+        else
+            pose = poses[link.parent] * link.origin;
+        if (link.joint < 0)
+            return;
+        const Joint &joint = joints_[link.joint];
+        const double position = q[link.joint];
+        if (joint.type == JointType::Prismatic)
+            pose.translation() += pose.linear() * (position * joint.axis);
+        else
+            rotateAboutLocalAxis(pose, joint.axis, position);
     }
 
     std::vector<Eigen::Isometry3d> RobotModel::forwardKinematics(const std::vector<double> &q) const

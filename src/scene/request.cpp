@@ -89,8 +89,31 @@ namespace burstar
             }
         }
 
-        // workspace_parameters, planner_id, num_planning_attempts, the scaling factors, path_constraints and
-        // trajectory_constraints are not read: the planner has no use for them.
+        // The workspace box, which the authors' voxel distance field covers (ARA* planners' `workspace`).
+        void readWorkspace(const Field &document, PlanRequest &request)
+        {
+            const Field workspace = document["workspace_parameters"];
+            if (!workspace.present())
+                return;
+            workspace.requireMap("workspace parameters (a map with min_corner and max_corner)");
+            std::vector<double> box;
+            for (const char *key : {"min_corner", "max_corner"})
+            {
+                const std::vector<Field> corner = workspace[key].elements("a corner [x, y, z]");
+                if (corner.size() != 3)
+                    workspace[key].fail("expected a corner [x, y, z] (3 numbers, got " +
+                                        std::to_string(corner.size()) + ")");
+                for (const Field &value : corner)
+                    box.push_back(value.number());
+            }
+            for (int axis = 0; axis < 3; ++axis)
+                if (!(box[std::size_t(axis)] < box[std::size_t(axis) + 3]))
+                    workspace["max_corner"].fail("expected max_corner above min_corner on every axis");
+            request.workspace = box;
+        }
+
+        // planner_id, num_planning_attempts, the scaling factors, path_constraints and trajectory_constraints
+        // are not read: the planner has no use for them.
         PlanRequest readRequest(const Field &document)
         {
             document.requireMap("a MoveIt MotionPlanRequest (a map with start_state and goal_constraints)");
@@ -100,6 +123,7 @@ namespace burstar
             request.allowedPlanningTime = time.present() ? time.nonNegativeNumber() : 0.0;
             readStartState(document, request);
             readGoal(document, request);
+            readWorkspace(document, request);
             return request;
         }
     }  // namespace

@@ -21,7 +21,9 @@ namespace burstar
         heap_.clear();
         heapKeys_.clear();
         incons_.clear();
+        lastKey_.clear();
         expansionOrder_.clear();
+        expansionSequence_.clear();
         rekey_ = Rekey::Done;
         rekeyCursor_ = 0;
         const StateId start = graph_.startState();
@@ -62,9 +64,23 @@ namespace burstar
 
     // The heap follows SMPL's sift rules exactly (an element rises past equal keys; sinking prefers the right
     // child unless the left is strictly smaller), so that TieBreak::None reproduces the authors' order.
+    void ARAStar::rememberKey(StateId id, double f)
+    {
+        if (!options_.smplIncons)
+            return;
+        if (lastKey_.size() <= id)
+            lastKey_.resize(std::max<std::size_t>(std::size_t(id) + 1, nodes_.size()), 0.0);
+        lastKey_[id] = f;
+    }
+
     void ARAStar::heapPush(StateId id)
     {
-        const Key k = key(id);
+        heapPush(id, key(id));
+    }
+
+    void ARAStar::heapPush(StateId id, const Key &k)
+    {
+        rememberKey(id, k.f);
         nodes_[id].heapIndex = std::uint32_t(heap_.size());
         heap_.push_back(id);
         heapKeys_.push_back(k);
@@ -143,6 +159,7 @@ namespace burstar
                 for (; rekeyCursor_ < end; ++rekeyCursor_)
                 {
                     heapKeys_[rekeyCursor_] = key(heap_[rekeyCursor_]);
+                    rememberKey(heap_[rekeyCursor_], heapKeys_[rekeyCursor_].f);
                     nodes_[heap_[rekeyCursor_]].heapIndex = std::uint32_t(rekeyCursor_);
                 }
                 if (rekeyCursor_ < heap_.size() && stop())
@@ -189,8 +206,12 @@ namespace burstar
 
             const StateId state = heapPop();
             Node &expanded = nodes_[state];
-            if (recordExpansions_ && expanded.closedIn == 0)
-                expansionOrder_.push_back(state);
+            if (recordExpansions_)
+            {
+                if (expanded.closedIn == 0)
+                    expansionOrder_.push_back(state);
+                expansionSequence_.push_back(state);
+            }
             expanded.closedIn = iteration_;
             ++expansions_;
             const double g = expanded.g;
@@ -209,13 +230,14 @@ namespace burstar
                 {
                     if (!next.inIncons)
                     {
-                        next.inIncons = true;
+                        next.inIncons = !options_.smplIncons;
                         incons_.push_back(succ.state);
                     }
                 }
                 else if (next.heapIndex != kNotInHeap)
                 {
                     heapKeys_[next.heapIndex] = key(succ.state);
+                    rememberKey(succ.state, heapKeys_[next.heapIndex].f);
                     heapSiftUp(next.heapIndex);
                 }
                 else
@@ -240,7 +262,9 @@ namespace burstar
         {
             Node &n = nodes_[id];
             n.inIncons = false;
-            if (n.heapIndex == kNotInHeap)
+            if (options_.smplIncons)
+                heapPush(id, {lastKey_[id], 0.0});
+            else if (n.heapIndex == kNotInHeap)
             {
                 n.heapIndex = std::uint32_t(heap_.size());
                 heap_.push_back(id);

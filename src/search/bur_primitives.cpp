@@ -152,6 +152,39 @@ namespace burstar
         return t;
     }
 
+    void BurPrimitives::authorsMoves(std::uint32_t j, int sign, double spine, double room, double unit,
+                                     bool onGrid, bool useBurs, std::vector<Move> &out)
+    {
+        // The authors' rule: L = min(d_c / R_j, distance to the limit); shorter than one move: the fixed
+        // primitive, checked; else one successor at floor((L + 1e-7) / u) moves, or at L itself.
+        constexpr double kFloorSlack = 1e-7;
+        const double length = std::min(spine, room);
+        const auto move = [&](std::int64_t count, bool certified, double prefix) {
+            if (onGrid)
+                return Move{j, std::int32_t(sign * count), certified, prefix};
+            const double displacement = double(count) * unit;
+            return Move{j, 0, certified, prefix, sign > 0 ? displacement : -displacement};
+        };
+        if (!useBurs || !(length >= unit))
+        {
+            out.push_back(move(1, false, options_.fallbackPrefix ? std::min(std::max(length, 0.0), unit) : 0.0));
+            ++fallbackMoves_;
+            return;
+        }
+        const auto count = std::int64_t(std::floor((std::min(length, 4.0 * kPi) + kFloorSlack) / unit));
+        ++spineMoves_;
+        spineCells_ += std::uint64_t(count);
+        if (options_.spineEnd == SpineEnd::Raw)
+        {
+            out.push_back(Move{j, 0, true, 0.0, sign > 0 ? length : -length});
+            return;
+        }
+        if (options_.intermediateNodes)
+            for (std::int64_t k = 1; k < count; ++k)
+                out.push_back(move(k, true, 0.0));
+        out.push_back(move(count, true, 0.0));
+    }
+
     void BurPrimitives::moves(const double *q, const JointLattice &lattice, std::vector<Move> &out)
     {
         const std::size_t n = lattice.dimension();
@@ -183,10 +216,19 @@ namespace burstar
         {
             const double firstLayer = useBurs ? spineLength(j) : 0.0;
             const double cell = lattice.spacing(j);
+            const double unit = options_.spineUnit > 0.0 ? options_.spineUnit : cell;
+            const bool onGrid = unit == cell;
             for (const int sign : {+1, -1})
             {
                 // The spine is open at its free end (distance exactly d_c touches), and closed at a joint limit.
-                const double room = joints.wraps[j] ? kPi : sign > 0 ? joints.upper[j] - q[j] : q[j] - joints.lower[j];
+                const bool toPi = options_.spineLimit == SpineLimit::Pi && !joints.wraps[j];
+                const double upper = toPi ? kPi : joints.upper[j], lower = toPi ? -kPi : joints.lower[j];
+                const double room = joints.wraps[j] ? kPi : sign > 0 ? upper - q[j] : q[j] - lower;
+                if (options_.authorsFloor || options_.spineEnd == SpineEnd::Raw || !onGrid)
+                {
+                    authorsMoves(j, sign, firstLayer, room, unit, onGrid, useBurs, out);
+                    continue;
+                }
                 const auto byLimit = std::int64_t(std::floor(room / cell + 1e-9));
                 const auto cellsOf = [&](double spine)
                 { return std::min(std::int64_t(std::ceil(std::min(spine, 4.0 * kPi) / cell)) - 1, byLimit); };

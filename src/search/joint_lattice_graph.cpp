@@ -1,5 +1,6 @@
 #include "burstar/search/joint_lattice_graph.h"
 
+#include <algorithm>
 #include <cmath>
 #include <typeinfo>
 
@@ -49,7 +50,7 @@ namespace burstar
         JointLattice::Joints joints{map_.lower(), map_.upper(), {}};
         for (std::size_t j = 0; j < map_.size(); ++j)
             joints.wraps.push_back(map_.wraps(j) ? 1 : 0);
-        lattice_.reset(joints, start, options.resolution);
+        lattice_.reset(joints, start, options.resolution, options.lattice, kDegree);
 
         targets_.clear();
         for (const auto &goal : goals)
@@ -62,6 +63,7 @@ namespace burstar
         guideCount_ = 0;
         primitiveKnown_.clear();
         prefixEnd_.assign(map_.size(), 0.0);
+        moveEnd_.assign(map_.size(), 0.0);
         edgeChecks_ = 0;
 
         // The authors' lattice: span / round(span / 1 deg) per joint, from the lower limit.
@@ -178,7 +180,7 @@ namespace burstar
         }
 
         const double *a = lattice_.values(from);
-        const double *b = lattice_.values(to);
+        const double *b = moveEnd_.data();
         if (move.certifiedPrefix > 0.0)
         {
             std::copy(a, a + lattice_.dimension(), prefixEnd_.begin());
@@ -191,7 +193,9 @@ namespace burstar
         {
             const std::uint64_t mark = valid ? 1u : 2u;
             primitiveKnown_[from] |= mark << (2 * forward);
-            primitiveKnown_[to] |= mark << (2 * (forward ^ 1u));
+            // The way back is the same edge only where states are their cells' values.
+            if (!keepsFirstState())
+                primitiveKnown_[to] |= mark << (2 * (forward ^ 1u));
         }
         return valid;
     }
@@ -207,7 +211,17 @@ namespace burstar
         {
             std::uint8_t &known = connection_[std::size_t(state) * targets + t];
             if (known == kUntried)
+            {
                 known = motionValid(lattice_.values(state), lattice_.values(targets_[t])) ? kConnected : kBlocked;
+                if (known == kConnected && keepsFirstState())
+                {
+                    // SMPL makes the key cell of every successor, the goal's too: a later move into that cell
+                    // finds the goal's values there.
+                    const double *goal = lattice_.values(targets_[t]);
+                    std::copy(goal, goal + lattice_.dimension(), moveEnd_.begin());
+                    lattice_.insertState(moveEnd_.data());
+                }
+            }
             if (known == kConnected)
                 out.push_back({targets_[t], edgeCost(state, targets_[t])});
         }
@@ -240,15 +254,34 @@ namespace burstar
         generator_.moves(q, lattice_, moves_);
         for (const Move &move : moves_)
         {
-            const StateId next = lattice_.neighbour(state, move.joint, move.steps);
+            StateId next = kNoState;
+            if (move.steps != 0)
+                next = lattice_.neighbour(state, move.joint, move.steps);
+            else if (keepsFirstState())
+                next = lattice_.displaced(state, move.joint, move.displacement);
             if (next == kNoState)
                 continue;
+            std::copy(lattice_.target(), lattice_.target() + lattice_.dimension(), moveEnd_.begin());
             if (!move.certified && !primitiveValid(state, next, move))
                 continue;
+            if (keepsFirstState())
+            {
+                const StateId goal = targetAt(moveEnd_.data());
+                if (goal != kNoState)
+                    next = goal;
+            }
             out.push_back({next, edgeCost(state, next)});
         }
         if (!options_.goalConnectionFirst)
             connectToGoals(state, out);
+    }
+
+    StateId JointLatticeGraph::targetAt(const double *values) const
+    {
+        for (const StateId target : targets_)
+            if (std::equal(values, values + lattice_.dimension(), lattice_.values(target)))
+                return target;
+        return kNoState;
     }
 
     double JointDistanceHeuristic::costToGo(StateId state)

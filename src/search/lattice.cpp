@@ -1,5 +1,6 @@
 #include "burstar/search/lattice.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <new>
@@ -19,11 +20,15 @@ namespace burstar
         constexpr double kCellSlack = 1e-9;
     }  // namespace
 
-    void JointLattice::reset(const Joints &joints, const double *anchor, double resolution)
+    void JointLattice::reset(const Joints &joints, const double *anchor, double resolution, Identity identity,
+                             double keyResolution)
     {
         if (!(resolution > 0.0) || !std::isfinite(resolution))
             throw std::invalid_argument("lattice resolution must be positive and finite");
+        if (identity == Identity::FirstState && (!(keyResolution > 0.0) || !std::isfinite(keyResolution)))
+            throw std::invalid_argument("lattice key resolution must be positive and finite");
         joints_ = joints;
+        identity_ = identity;
         dimension_ = joints.lower.size();
         size_ = 0;
         anchor_.assign(anchor, anchor + dimension_);
@@ -53,8 +58,84 @@ namespace burstar
         migrated_ = 0;
         migrationEnd_ = 0;
         scratchCell_.assign(dimension_, 0);
+        target_.assign(anchor, anchor + dimension_);
         bool created = false;
-        findOrInsert(scratchCell_.data(), &created);
+        if (identity_ == Identity::AnchoredGrid)
+        {
+            findOrInsert(scratchCell_.data(), &created);
+            return;
+        }
+        // The authors' key grid (SMPL's ManipLattice): span / round(span / resolution) per bounded joint.
+        spacing_.assign(dimension_, resolution);
+        keySpacing_.assign(dimension_, 0.0);
+        keysPerTurn_.assign(dimension_, 0);
+        for (std::size_t j = 0; j < dimension_; ++j)
+        {
+            if (joints.wraps[j])
+            {
+                keysPerTurn_[j] = std::max(1, int(std::round(kTwoPi / keyResolution)));
+                keySpacing_[j] = kTwoPi / keysPerTurn_[j];
+            }
+            else
+            {
+                const double span = std::abs(joints.upper[j] - joints.lower[j]);
+                keySpacing_[j] = span / std::max(1, int(std::round(span / keyResolution)));
+            }
+        }
+        keyOf(anchor, scratchCell_.data());
+        findOrInsert(scratchCell_.data(), &created, anchor);
+    }
+
+    void JointLattice::keyOf(const double *values, std::int32_t *key) const
+    {
+        for (std::size_t j = 0; j < dimension_; ++j)
+        {
+            if (keysPerTurn_[j] > 0)
+            {
+                const double turned = values[j] - kTwoPi * std::floor(values[j] / kTwoPi);
+                key[j] = std::int32_t((turned + 0.5 * keySpacing_[j]) / keySpacing_[j]);
+                if (key[j] >= keysPerTurn_[j])
+                    key[j] = 0;
+            }
+            else  // SMPL's truncation, which is a floor for every value inside the limits
+                key[j] = std::int32_t(((values[j] - joints_.lower[j]) / keySpacing_[j]) + 0.5);
+        }
+    }
+
+    bool JointLattice::moveTarget(StateId from, std::size_t joint, double displacement)
+    {
+        const double *origin = values(from);
+        std::copy(origin, origin + dimension_, target_.begin());
+        double &v = target_[joint];
+        v += displacement;
+        if (joints_.wraps[joint])
+            v = std::remainder(v, kTwoPi);
+        else if (v < joints_.lower[joint] || v > joints_.upper[joint])
+            return false;
+        return true;
+    }
+
+    StateId JointLattice::displaced(StateId from, std::size_t joint, double displacement, bool *created)
+    {
+        if (identity_ != Identity::FirstState)
+            throw std::logic_error("JointLattice::displaced needs Identity::FirstState");
+        if (!moveTarget(from, joint, displacement))
+            return kNoState;
+        bool isNew = false;
+        keyOf(target_.data(), scratchCell_.data());
+        const StateId id = findOrInsert(scratchCell_.data(), &isNew, target_.data());
+        if (created)
+            *created = isNew;
+        return id;
+    }
+
+    StateId JointLattice::insertState(const double *v)
+    {
+        if (identity_ != Identity::FirstState)
+            throw std::logic_error("JointLattice::insertState needs Identity::FirstState");
+        bool created = false;
+        keyOf(v, scratchCell_.data());
+        return findOrInsert(scratchCell_.data(), &created, v);
     }
 
     std::uint64_t JointLattice::hash(const std::int32_t *cell) const
@@ -144,7 +225,7 @@ namespace burstar
             oldTable_ = Slots();
     }
 
-    StateId JointLattice::findOrInsert(const std::int32_t *key, bool *created)
+    StateId JointLattice::findOrInsert(const std::int32_t *key, bool *created, const double *v)
     {
         migrateSome();
         std::size_t slot = 0;
@@ -158,13 +239,16 @@ namespace burstar
         }
         const auto id = StateId(size_++);
         cells_.insert(cells_.end(), key, key + dimension_);
-        for (std::size_t j = 0; j < dimension_; ++j)
-        {
-            double v = anchor_[j] + key[j] * spacing_[j];
-            if (joints_.wraps[j])
-                v = std::remainder(v, kTwoPi);
-            values_.push_back(v);
-        }
+        if (v)
+            values_.insert(values_.end(), v, v + dimension_);
+        else
+            for (std::size_t j = 0; j < dimension_; ++j)
+            {
+                double value = anchor_[j] + key[j] * spacing_[j];
+                if (joints_.wraps[j])
+                    value = std::remainder(value, kTwoPi);
+                values_.push_back(value);
+            }
         onGrid_.push_back(1);
         table_[slot] = id + 1;
         if (2 * size_ > table_.count())
@@ -175,6 +259,12 @@ namespace burstar
 
     StateId JointLattice::neighbour(StateId from, std::size_t joint, std::int32_t steps, bool *created)
     {
+        if (identity_ == Identity::FirstState)
+        {
+            // As the authors' code moves: the sign times (steps times the spacing).
+            const double length = double(steps < 0 ? -steps : steps) * spacing_[joint];
+            return displaced(from, joint, steps < 0 ? -length : length, created);
+        }
         const std::int32_t *origin = cell(from);
         std::copy(origin, origin + dimension_, scratchCell_.begin());
         std::int32_t &c = scratchCell_[joint];
@@ -194,6 +284,8 @@ namespace burstar
         const StateId id = findOrInsert(scratchCell_.data(), &isNew);
         if (created)
             *created = isNew;
+        const double *v = values(id);
+        std::copy(v, v + dimension_, target_.begin());
         return id;
     }
 

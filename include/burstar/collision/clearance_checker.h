@@ -70,6 +70,10 @@ namespace burstar
                               double stopBelow = -std::numeric_limits<double>::infinity()) const;
 
         const RobotModel &robot() const { return *robot_; }
+        const std::shared_ptr<const RobotModel> &robotModel() const { return robot_; }
+        /// The scene the checker was made for (another checker of the same problem can be made from it).
+        const Scene &scene() const { return scene_; }
+        const Options &options() const { return options_; }
         const JointVectorMap &jointMap() const { return map_; }
         const CollisionWorld &world() const { return *world_; }
         /// What clearances are reduced by: gjkMargin when some robot-world pair needs GJK, else 0.
@@ -85,6 +89,7 @@ namespace burstar
         JointVectorMap map_;
         bool plainRealVector_;  ///< the space is exactly a RealVectorStateSpace: states hold the joint vector
         Options options_;
+        Scene scene_;
         std::unique_ptr<const CollisionWorld> world_;
         double margin_{0.0};
 

@@ -9,6 +9,7 @@
 #include <ompl/base/Planner.h>
 
 #include "burstar/problem/joint_vector.h"
+#include "burstar/robot/robot_model.h"
 #include "burstar/search/arastar.h"
 #include "burstar/search/experience.h"
 #include "burstar/search/joint_lattice_graph.h"
@@ -22,7 +23,9 @@ namespace burstar
     /// Parameters (declareParam): epsilon, delta_epsilon, primitive_length [rad], planning_time and
     /// repair_time [s, measured from the start of solve; repair_time 0 stops at the first solution; both
     /// unbounded by default], goal_connection, goal_samples (targets drawn from a sampleable goal region),
-    /// max_states (a memory budget), preset ("default" or "paper").
+    /// max_states (a memory budget), preset ("default", "paper" or "authors"), and the pieces of the emulation
+    /// of the authors' implementation, each switchable on its own: costs, ties, incons, goal_connection_first, lattice,
+    /// clearance_model, edge_check, base_radius, voxel_size, voxel_max_distance, workspace.
     class ARAStarPlanner : public ompl::base::Planner
     {
     public:
@@ -61,11 +64,56 @@ namespace burstar
         double getGuideTime() const { return guideTimeLimit_; }
         void setSeed(unsigned int seed) { seed_ = seed; }
         unsigned int getSeed() const { return seed_; }
-        /// "paper" follows the authors' implementation where it changes counts (docs/algorithm.md lists every
-        /// difference); "default" is burstar's exact-geometry behaviour. Setting a preset resets the parameters
-        /// it covers, so set it first.
+        /// "paper" follows the authors' search (integer costs, their heuristic, SMPL's ties) on burstar's exact
+        /// geometry; "authors" emulates their whole implementation (also their voxel distance field, waypoint
+        /// edge checks, radii, lattice and spine rules); "default" is burstar's own behaviour. docs/algorithm.md
+        /// lists every difference. Setting a preset resets the parameters it covers, so set it first.
         void setPreset(const std::string &preset);
         std::string getPreset() const { return preset_; }
+
+        // The emulation of the authors' implementation, piece by piece (docs/algorithm.md).
+        /// "euclidean": edge costs in radians, h the joint distance. "authors": 10 per degree of L1 joint motion
+        /// on a 1-degree grid, h = floor(1000 * joint distance), keys g + floor(eps * h).
+        void setCosts(const std::string &costs);
+        std::string getCosts() const;
+        /// "smaller_h": among equal keys the smaller h first. "smpl": keys alone, SMPL's heap rules.
+        void setTies(const std::string &ties);
+        std::string getTies() const;
+        /// How states improved after their expansion re-enter OPEN: "once" (each once, appended), or "smpl" as
+        /// the authors' SMPL code does (ARAStar::Options::smplIncons).
+        void setIncons(const std::string &incons);
+        std::string getIncons() const { return searchOptions_.smplIncons ? "smpl" : "once"; }
+        /// Try the goal connection before the successor moves (the authors' fixed-primitive planner) rather
+        /// than after them (their bur planner, burstar's default); the order only decides ties.
+        void setGoalConnectionFirst(bool first) { graphOptions_.goalConnectionFirst = first; }
+        bool getGoalConnectionFirst() const { return graphOptions_.goalConnectionFirst; }
+        /// "anchored": burstar's grid anchored at the start. "first_state": the authors' 1-degree key cells,
+        /// each keeping the first continuous state that reached it (JointLattice::Identity::FirstState).
+        void setLattice(const std::string &lattice);
+        std::string getLattice() const;
+        /// "exact": the problem's validity checker. "voxel": the authors' voxel distance field
+        /// (VoxelClearanceChecker), for the search's state checks, edge checks and clearance alike.
+        void setClearanceModel(const std::string &model);
+        std::string getClearanceModel() const { return collision_.voxel ? "voxel" : "exact"; }
+        /// "joint": the problem's motion validator (edge_resolution). "waypoint": the authors' checks every
+        /// 0.05 m of sphere motion (WaypointMotionValidator).
+        void setEdgeCheck(const std::string &check);
+        std::string getEdgeCheck() const { return collision_.waypointEdges ? "waypoint" : "joint"; }
+        /// Metres: the radius of the spheres on links no joint moves (the base); 0 keeps the robot's own.
+        void setBaseRadius(double metres);
+        double getBaseRadius() const { return collision_.baseRadius; }
+        /// The voxel field's cell side and distance cap, metres.
+        void setVoxelSize(double metres);
+        double getVoxelSize() const { return collision_.voxelSize; }
+        void setVoxelMaxDistance(double metres);
+        double getVoxelMaxDistance() const { return collision_.voxelMaxDistance; }
+        /// The box the voxel field covers, "min_x,min_y,min_z,max_x,max_y,max_z" in the robot's root frame
+        /// (a MoveIt request's workspace_parameters); "" (the default): the box of everything the robot can
+        /// reach, grown by voxel_max_distance, so that the field's border never counts.
+        void setWorkspace(const std::string &box);
+        /// The same from six numbers (a PlanRequest's workspace), or none.
+        void setWorkspace(const std::vector<double> &box);
+        std::string getWorkspace() const;
 
         /// Results of the last solve, also reported as planner-data properties.
         double firstSolutionTime() const { return firstSolutionTime_; }
@@ -80,6 +128,8 @@ namespace burstar
         /// solve; for pictures of the search.
         void recordExpansions(bool record) { recordExpansions_ = record; }
         std::vector<std::vector<double>> expandedStates() const;
+        /// Every expansion in order, re-expansions of later iterations included (recorded as expandedStates).
+        std::vector<std::vector<double>> expansionSequence() const;
 
     protected:
         ARAStarPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name);
@@ -88,14 +138,38 @@ namespace burstar
         virtual std::unique_ptr<SuccessorGenerator> makeSuccessorGenerator() = 0;
         /// Distance queries made by the generator so far (0 for generators that make none).
         virtual std::uint64_t generatorDistanceQueries() const { return 0; }
-        /// Applies the preset to the subclass's own parameters.
-        virtual void applyPreset(bool paper) { (void)paper; }
+        /// Applies the preset ("default", "paper" or "authors") to the subclass's own parameters.
+        virtual void applyPreset(const std::string &preset) { (void)preset; }
 
         const JointVectorMap &jointMap() const { return *map_; }
-        /// The authors' baseline tries the goal connection before its primitives (see JointLatticeGraph).
-        void setGoalConnectionFirst(bool first) { graphOptions_.goalConnectionFirst = first; }
+        /// The space information the search checks states and edges in: the problem's, or one of the planner's
+        /// own on the same state space when clearance_model, edge_check or base_radius say so. Valid from the
+        /// start of a search.
+        const ompl::base::SpaceInformationPtr &searchSpaceInformation() const { return searchSi_; }
+        /// The robot of the search's validity checker when it is one of burstar's (null otherwise).
+        const std::shared_ptr<const RobotModel> &searchRobot() const { return searchRobot_; }
 
     private:
+        /// How the search checks collisions: the collision parameters, and the space information made for them.
+        struct CollisionSettings
+        {
+            bool voxel{false};
+            bool waypointEdges{false};
+            double baseRadius{0.0};
+            double voxelSize{0.02};
+            double voxelMaxDistance{1.0};
+            std::vector<double> workspace;  ///< min xyz, max xyz; empty: the robot's reach
+            bool operator==(const CollisionSettings &o) const
+            {
+                return voxel == o.voxel && waypointEdges == o.waypointEdges && baseRadius == o.baseRadius &&
+                       voxelSize == o.voxelSize && voxelMaxDistance == o.voxelMaxDistance &&
+                       workspace == o.workspace;
+            }
+        };
+        void declareEmulationParams();
+        /// Makes searchSi_ (and searchRobot_) for the collision settings, unless made for them already.
+        void ensureSearchSpace();
+
         ompl::base::PlannerStatus startSearch(const ompl::base::PlannerTerminationCondition &ptc);
         void publishSolution();
         void updateProgress();
@@ -119,6 +193,11 @@ namespace burstar
         std::size_t guideWaypoints_{0};
         double experienceWeightUsed_{0.0};  ///< ε_E of the last guide, raised from experienceWeight_ if needed
         bool experienceActive_{false};  ///< the current iteration runs on the experience heuristic
+
+        CollisionSettings collision_;
+        CollisionSettings searchSiSettings_;  ///< what searchSi_ was made for
+        ompl::base::SpaceInformationPtr searchSi_;
+        std::shared_ptr<const RobotModel> searchRobot_;
 
         std::unique_ptr<JointVectorMap> map_;
         std::unique_ptr<SuccessorGenerator> generator_;

@@ -13,6 +13,7 @@ namespace burstar
 
     protected:
         std::unique_ptr<SuccessorGenerator> makeSuccessorGenerator() override;
-        void applyPreset(bool paper) override { setGoalConnectionFirst(paper); }
+        /// The authors' fixed-primitive planner tries the goal connection first.
+        void applyPreset(const std::string &preset) override { setGoalConnectionFirst(preset != "default"); }
     };
 }  // namespace burstar

@@ -63,6 +63,10 @@ namespace burstar
         /// World (root-frame) pose of every link at configuration q (dof() values). poses must hold
         /// linkCount() entries; nothing is allocated.
         void forwardKinematics(const double *q, Eigen::Isometry3d *poses) const;
+        /// The same for the links joint firstChanged moves, the other poses kept: for poses made for a
+        /// configuration that equals q in every joint before firstChanged. The result is forwardKinematics'
+        /// exactly.
+        void forwardKinematics(const double *q, Eigen::Isometry3d *poses, std::size_t firstChanged) const;
         std::vector<Eigen::Isometry3d> forwardKinematics(const std::vector<double> &q) const;
 
         /// True when joint j's motion moves link k (k lies in the subtree below joint j).
@@ -82,6 +86,9 @@ namespace burstar
         void enclosingRadii(const Eigen::Isometry3d *poses, double *jointRadii, double *linkRadii = nullptr) const;
 
     private:
+        // pose of link k from its parent's and its joint value.
+        void placeLink(std::size_t k, const double *q, Eigen::Isometry3d *poses) const;
+
         std::string name_;
         std::vector<Link> links_;
         std::vector<Joint> joints_;

@@ -58,6 +58,8 @@ namespace burstar
         std::vector<double> startPositions;
         std::vector<JointGoal> goal;  ///< the first goal constraint's joint constraints
         double allowedPlanningTime{0.0};  ///< seconds; 0 when the file gives none
+        /// workspace_parameters: min_corner x, y, z then max_corner x, y, z; empty when the file gives none.
+        std::vector<double> workspace;
     };
 
     /// Read a MoveIt PlanningScene / MotionPlanRequest YAML file. Throws InputError naming the file and the field.

@@ -34,6 +34,12 @@ namespace burstar
             TieBreak tieBreak{TieBreak::SmallerHeuristic};
             /// Truncate eps * h to an integer, as SMPL's unsigned keys do (the paper preset's integer costs).
             bool truncateInflatedHeuristic{false};
+            /// Reopen INCONS as SMPL's ARA* does (the authors' code): at the start of an iteration each state of
+            /// INCONS, in the order it went there, is pushed onto OPEN with the key it last had there (rising
+            /// past equal keys), before all of OPEN is re-keyed and rebuilt; and a state improved twice after its
+            /// expansion goes to INCONS twice (SMPL never marks it), so it can be expanded twice in the next
+            /// iteration. Otherwise INCONS joins OPEN in one piece, each state once.
+            bool smplIncons{false};
         };
 
         enum class Outcome
@@ -74,6 +80,8 @@ namespace burstar
 
         /// Every expanded state, in the order of its first expansion (for pictures of the search).
         const std::vector<StateId> &expansionOrder() const { return expansionOrder_; }
+        /// Every expansion in order, re-expansions in later iterations included (recorded with the above).
+        const std::vector<StateId> &expansionSequence() const { return expansionSequence_; }
         void recordExpansions(bool record) { recordExpansions_ = record; }
 
         /// Bytes of search data per state, for memory reporting.
@@ -102,6 +110,8 @@ namespace burstar
         static bool less(const Key &a, const Key &b) { return a.f < b.f || (a.f == b.f && a.tie < b.tie); }
 
         void heapPush(StateId id);
+        void heapPush(StateId id, const Key &k);
+        void rememberKey(StateId id, double f);
         void heapSiftUp(std::uint32_t index);
         void heapSiftDown(std::uint32_t index);
         StateId heapPop();
@@ -130,8 +140,10 @@ namespace burstar
         GrowArray<StateId> heap_;
         GrowArray<Key> heapKeys_;  ///< parallel to heap_, so that sifting reads contiguous keys
         GrowArray<StateId> incons_;
+        GrowArray<double> lastKey_;  ///< Options::smplIncons: per state, the key it last had in OPEN
         std::vector<Successor> successors_;
         std::vector<StateId> expansionOrder_;
+        std::vector<StateId> expansionSequence_;
         bool recordExpansions_{false};
         Rekey rekey_{Rekey::Done};
         std::size_t rekeyCursor_{0};

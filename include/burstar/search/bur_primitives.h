@@ -22,6 +22,21 @@ namespace burstar
     class BurPrimitives : public SuccessorGenerator
     {
     public:
+        /// How far a spine may reach: to the joint limits, or to +-pi as in the authors' code (states beyond the
+        /// joint limits are still not made: the lattice rejects them).
+        enum class SpineLimit
+        {
+            JointLimits,
+            Pi
+        };
+        /// Where a spine's successor lies: at its end cut to whole moves (the paper; the authors' final code),
+        /// or at its raw end (an older version of the authors' code: off the lattice's grid).
+        enum class SpineEnd
+        {
+            Floored,
+            Raw
+        };
+
         struct Options
         {
             double criticalDistance{0.03};  ///< d_crit, metres
@@ -44,6 +59,18 @@ namespace burstar
             /// other provider only the first layer is used. The whole layered spine stays within the root's
             /// self-collision bound.
             int layers{1};
+            SpineLimit spineLimit{SpineLimit::JointLimits};
+            /// false: a spine of length L gives ceil(L / u) - 1 whole moves of length u (a spine that ends
+            /// exactly at d_c / R touches an obstacle). true, the authors' rule: a spine shorter than u falls
+            /// back, a longer one gives floor((L + 1e-7) / u) moves.
+            bool authorsFloor{false};
+            /// Check a fallback primitive only beyond the part the bur still certifies (burstar), or whole (the
+            /// authors).
+            bool fallbackPrefix{true};
+            SpineEnd spineEnd{SpineEnd::Floored};
+            /// The length spines and fallbacks move in, radians; 0: the lattice spacing. An older version of the
+            /// authors' code hard-coded 8 degrees whatever the primitive length.
+            double spineUnit{0.0};
         };
 
         /// The largest layer count accepted (BurARAstar rejects more).
@@ -82,6 +109,10 @@ namespace burstar
         double selfSpine(std::size_t joint) const;
         // The layered spine of joint j in direction sign from q, within limit (radians).
         double layeredSpine(const double *q, std::size_t joint, int sign, double limit);
+        // The authors' rules (authorsFloor, spineEnd, spineUnit): the moves of joint j in direction sign for a
+        // spine of length spine within room; unit is the move length, onGrid whether it is the lattice spacing.
+        void authorsMoves(std::uint32_t joint, int sign, double spine, double room, double unit, bool onGrid,
+                          bool useBurs, std::vector<Move> &out);
 
         ompl::base::SpaceInformationPtr si_;
         const ClearanceProvider &provider_;

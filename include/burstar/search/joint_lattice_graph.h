@@ -40,6 +40,11 @@ namespace burstar
             /// planner after them; the order only decides ties.
             bool goalConnectionFirst{false};
             EdgeCost edgeCost{EdgeCost::Euclidean};
+            /// AnchoredGrid: burstar's lattice. FirstState: the authors' (JointLattice::Identity::FirstState,
+            /// 1-degree key cells); edges are then checked from a state's values to where the move ends, a
+            /// move that ends exactly at a goal target reaches it, and a successful goal connection also makes
+            /// the goal's key cell, as SMPL does.
+            JointLattice::Identity lattice{JointLattice::Identity::AnchoredGrid};
         };
 
         JointLatticeGraph(ompl::base::SpaceInformationPtr si, const JointVectorMap &map,
@@ -77,6 +82,9 @@ namespace burstar
     private:
         bool motionValid(const double *from, const double *to);
         bool primitiveValid(StateId from, StateId to, const Move &move);
+        bool keepsFirstState() const { return options_.lattice == JointLattice::Identity::FirstState; }
+        // The goal target a move ends exactly at, or kNoState (the authors' goal test on every successor).
+        StateId targetAt(const double *values) const;
         void connectToGoals(StateId state, std::vector<Successor> &out);
         void followGuide(StateId state, std::vector<Successor> &out);
         bool isGuide(StateId state) const { return state >= firstGuide_ && state - firstGuide_ < guideCount_; }
@@ -107,6 +115,7 @@ namespace burstar
         double *fromValues_{nullptr};  ///< from_'s and to_'s values when the space is a plain RealVectorStateSpace
         double *toValues_{nullptr};
         std::vector<double> prefixEnd_;
+        std::vector<double> moveEnd_;  ///< where the move being looked at ends (JointLattice::target())
         std::uint64_t edgeChecks_{0};
     };
 

@@ -17,9 +17,21 @@ namespace burstar
     /// to ids: inserting a state costs no allocation beyond amortised growth of those arrays. Neither growth
     /// stalls an insertion: the arrays grow by remapping (GrowArray) and a full hash table moves its states to
     /// its successor a few per insertion.
+    ///
+    /// With Identity::FirstState the lattice is the authors' (SMPL's ManipLattice, emulated): a move of `steps`
+    /// cells adds steps * spacing to the joint values of the state it starts from; the result is identified by
+    /// its cell on a finer key grid (1 degree: span / round(span / 1 deg) per bounded joint, counted from its
+    /// lower limit), and a key cell keeps the joint values of the first state that reached it. States then lie
+    /// on the spacing grid anchored at the start up to rounding, except those made by insertState().
     class JointLattice
     {
     public:
+        enum class Identity
+        {
+            AnchoredGrid,  ///< burstar's: a state is a cell of the spacing grid, its values computed from it
+            FirstState     ///< the authors': a key cell, holding the values of the first state that reached it
+        };
+
         struct Joints
         {
             std::vector<double> lower;
@@ -30,12 +42,15 @@ namespace burstar
         JointLattice() = default;
 
         /// Clears all states and lays the grid at `anchor` with the given spacing; the anchor becomes state 0.
-        void reset(const Joints &joints, const double *anchor, double resolution);
+        /// keyResolution is the key grid's spacing of Identity::FirstState.
+        void reset(const Joints &joints, const double *anchor, double resolution,
+                   Identity identity = Identity::AnchoredGrid, double keyResolution = 0.017453292519943295);
 
         std::size_t dimension() const { return dimension_; }
         std::size_t size() const { return size_; }
         double spacing(std::size_t joint) const { return spacing_[joint]; }
         const Joints &joints() const { return joints_; }
+        Identity identity() const { return identity_; }
 
         /// Joint values and cell of a state; the cell of an off-grid state is meaningless.
         const double *values(StateId id) const { return &values_[std::size_t(id) * dimension_]; }
@@ -45,6 +60,15 @@ namespace burstar
         /// The grid state `steps` cells from `from` along `joint` (from must be on the grid). Returns kNoState
         /// when the move leaves the joint limits; *created tells whether the state is new.
         StateId neighbour(StateId from, std::size_t joint, std::int32_t steps, bool *created = nullptr);
+        /// Identity::FirstState only: the state reached by moving `from` by `displacement` radians (metres)
+        /// along `joint`, whether or not that is a whole number of cells.
+        StateId displaced(StateId from, std::size_t joint, double displacement, bool *created = nullptr);
+        /// The joint values the last neighbour() or displaced() moved to: those of the state it returned on
+        /// an anchored grid; with Identity::FirstState the values the move reached, which may differ from
+        /// those the state keeps. Valid until the next call that changes the lattice.
+        const double *target() const { return target_.data(); }
+        /// Identity::FirstState only: the state of the key cell of these values, made with them if new.
+        StateId insertState(const double *values);
 
         /// Adds an off-grid state with these exact joint values (a goal, for instance).
         StateId addOffGrid(const double *values);
@@ -74,7 +98,11 @@ namespace burstar
             std::size_t count_{0};
         };
 
-        StateId findOrInsert(const std::int32_t *cell, bool *created);
+        // values: the joint values of a new state; null to compute them from the cell (anchored grid).
+        StateId findOrInsert(const std::int32_t *cell, bool *created, const double *values = nullptr);
+        // Identity::FirstState: target_ becomes from's values moved along joint; false outside the limits.
+        bool moveTarget(StateId from, std::size_t joint, double displacement);
+        void keyOf(const double *values, std::int32_t *key) const;
         std::uint64_t hash(const std::int32_t *cell) const;
         /// The state with this cell in slots, or kNoState and (emptySlot) where it would go.
         StateId find(const Slots &slots, const std::int32_t *cell, std::size_t *emptySlot) const;
@@ -83,6 +111,9 @@ namespace burstar
         void migrateSome();
 
         Joints joints_;
+        Identity identity_{Identity::AnchoredGrid};
+        std::vector<double> keySpacing_;          ///< Identity::FirstState: key cell size per joint
+        std::vector<std::int32_t> keysPerTurn_;   ///< Identity::FirstState, wrapping joints: key cells per turn
         std::size_t dimension_{0};
         std::size_t size_{0};
         std::vector<double> anchor_;
@@ -99,5 +130,6 @@ namespace burstar
         StateId migrated_{0};      ///< states below this have moved (or are not on the grid)
         StateId migrationEnd_{0};  ///< the states of oldTable_ are those below this
         std::vector<std::int32_t> scratchCell_;
+        std::vector<double> target_;
     };
 }  // namespace burstar
