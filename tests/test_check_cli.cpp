@@ -487,6 +487,40 @@ TEST(CheckCli, UsageErrorsExitWithTwo)
     EXPECT_NE(run.out.find("--state"), std::string::npos);
 }
 
+TEST(CheckCli, VoxelPrintsTheAuthorsFieldClearanceBesideTheExactOne)
+{
+    // The 2-DoF start of scene 1: the field's cells reach past the box's faces, so its clearance is lower.
+    const std::string request = kConfigs + "scenarios/planar_2dof/request0001.yaml";
+    const RunResult run = runCli("check " + robotOption(2) + " --scene " + scenePath(2, 1) +
+                                 " --state 0.5,-0.3 --voxel --request " + request);
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const Json json = parseJson(run.out);
+    const Json &voxel = json["voxel"];
+    EXPECT_TRUE(voxel["valid"].boolean);
+    EXPECT_LT(voxel["clearance"].number, json["clearance"].number);
+    EXPECT_GT(voxel["clearance"].number, json["clearance"].number - 0.035);
+    ASSERT_EQ(voxel["workspace"].items.size(), 6u);
+    EXPECT_EQ(voxel["workspace"].items[0].number, -1.0);
+    EXPECT_EQ(voxel["workspace"].items[5].number, 1.0);
+    EXPECT_EQ(voxel["voxel_size"].number, 0.02);
+    // The authors' planar radii equal the axis radii on the planar arm.
+    ASSERT_EQ(json["authors_radii"].items.size(), 2u);
+    for (std::size_t j = 0; j < 2; ++j)
+        EXPECT_NEAR(json["authors_radii"].items[j].number, json["radii"].items[j].number, 1e-12);
+
+    // Without --voxel there is no voxel block; the field's options need --voxel; a bad box prints nothing.
+    EXPECT_EQ(parseJson(runCli("check " + robotOption(2) + " --scene " + scenePath(2, 1) + " --state 0.5,-0.3").out)
+                  .members.count("voxel"),
+              0u);
+    RunResult bad = runCli("check " + robotOption(2) + " --scene " + scenePath(2, 1) + " --state 0.5,-0.3 --request " +
+                           request);
+    EXPECT_EQ(bad.exitCode, 2) << bad.err;
+    bad = runCli("check " + robotOption(2) + " --scene " + scenePath(2, 1) + " --state 0.5,-0.3 --voxel --workspace 1,2");
+    EXPECT_EQ(bad.exitCode, 1) << bad.err;
+    EXPECT_NE(bad.err.find("--workspace"), std::string::npos) << bad.err;
+    EXPECT_TRUE(bad.out.empty()) << bad.out;
+}
+
 TEST(CheckCli, MissingFilesAreInputErrors)
 {
     const RunResult run = runCli("check --robot /nonexistent.urdf --scene " + scenePath(7, 3) + " --state 0");

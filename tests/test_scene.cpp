@@ -316,6 +316,7 @@ TEST(RequestFiles, PlanarHardRequest)
     EXPECT_DOUBLE_EQ(request.allowedPlanningTime, 5.0);
     EXPECT_EQ(request.startNames, (std::vector<std::string>{"joint1", "joint2"}));
     EXPECT_EQ(request.startPositions, (std::vector<double>{0.2, -0.2}));
+    EXPECT_EQ(request.workspace, (std::vector<double>{-1, -1, -1, 1, 1, 1}));
     ASSERT_EQ(request.goal.size(), 2u);
     EXPECT_EQ(request.goal[0].joint, "joint1");
     EXPECT_DOUBLE_EQ(request.goal[0].position, 3.1415);
@@ -358,6 +359,7 @@ goal_constraints:
 )");
     EXPECT_EQ(request.group, "");
     EXPECT_EQ(request.allowedPlanningTime, 0.0);
+    EXPECT_TRUE(request.workspace.empty());
     ASSERT_EQ(request.goal.size(), 1u);
     EXPECT_DOUBLE_EQ(request.goal[0].toleranceAbove, 0.1);
     EXPECT_DOUBLE_EQ(request.goal[0].toleranceBelow, 0.2);
@@ -461,6 +463,12 @@ namespace
              {"allowed_collision_matrix.default_entry_values", "expected 2 values"}},
 
             {"request_not_a_map", FileKind::Request, "just text\n", {"expected a MoveIt MotionPlanRequest"}},
+            {"workspace_two_numbers", FileKind::Request,
+             std::string(goodStart) + goodGoal + "workspace_parameters: {min_corner: [0, 0], max_corner: [1, 1, 1]}\n",
+             {"workspace_parameters.min_corner", "3 numbers, got 2"}},
+            {"workspace_inside_out", FileKind::Request,
+             std::string(goodStart) + goodGoal + "workspace_parameters: {min_corner: [0, 0, 2], max_corner: [1, 1, 1]}\n",
+             {"workspace_parameters.max_corner", "above min_corner"}},
             {"start_lengths_differ", FileKind::Request,
              std::string("start_state: {joint_state: {name: [a, b], position: [0]}}\n") + goodGoal,
              {"start_state.joint_state.position", "2 names, 1 positions"}},

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <iostream>
 #include <map>
+#include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,11 +17,14 @@
 
 #include "burstar/collision/clearance_checker.h"
 #include "burstar/collision/collision_world.h"
+#include "burstar/collision/skeleton_radii.h"
+#include "burstar/collision/voxel_clearance_checker.h"
 #include "burstar/error.h"
 #include "burstar/problem/planning_problem.h"
 #include "burstar/robot/urdf_loader.h"
 #include "burstar/scene/scene.h"
 #include "commands.h"
+#include "options.h"
 #include "json.h"
 
 namespace burstar::cli
@@ -28,18 +33,26 @@ namespace burstar::cli
     {
         const char *const kCheckUsage =
             "usage: burstar check --robot URDF [--srdf SRDF] --scene SCENE.yaml --state Q\n"
+            "                     [--voxel [--request REQUEST.yaml | --workspace BOX] [--voxel-size M]]\n"
             "\n"
             "Checks one configuration: validity (joint limits, contact with the world, self-contact), exact\n"
             "clearance, each link's distance to the world and the joints' enclosing radii. Prints JSON:\n"
             "  {\"valid\": bool, \"clearance\": metres, \"links\": [{\"name\": ..., \"distance\": ...}],\n"
             "   \"radii\": [...], \"joints\": [...]}   (null stands for infinity)\n"
+            "With --voxel also the authors' collision model (clearance_model = voxel):\n"
+            "  \"voxel\": {\"valid\", \"clearance\" (field minus radius, before their 0.02 m), \"workspace\",\n"
+            "             \"voxel_size\"}, \"authors_radii\": [...] (their planar skeleton radii)\n"
             "\n"
             "options:\n"
-            "  --robot URDF   robot description (sphere, box and cylinder collision geometry)\n"
-            "  --srdf SRDF    planning group and disabled self-collision pairs (optional)\n"
-            "  --scene FILE   MoveIt PlanningScene YAML\n"
-            "  --state Q      joint values in chain order (rad, m), separated by commas or spaces\n"
-            "  --help         this text\n";
+            "  --robot URDF      robot description (sphere, box and cylinder collision geometry)\n"
+            "  --srdf SRDF       planning group and disabled self-collision pairs (optional)\n"
+            "  --scene FILE      MoveIt PlanningScene YAML\n"
+            "  --state Q         joint values in chain order (rad, m), separated by commas or spaces\n"
+            "  --voxel           also the authors' voxel distance field and radii\n"
+            "  --request FILE    the field covers the request's workspace_parameters box\n"
+            "  --workspace BOX   ... or this box, min_x,min_y,min_z,max_x,max_y,max_z (default: the robot's reach)\n"
+            "  --voxel-size M    the field's cell side (default 0.02)\n"
+            "  --help            this text\n";
 
         // Splits "a,b c" into numbers; anything else is an InputError on --state naming what is expected.
         std::vector<double> parseState(const std::string &text, const RobotModel &robot)
@@ -73,12 +86,93 @@ namespace burstar::cli
                                  expected + "; got " + std::to_string(values.size()) + " values");
             return values;
         }
+
+        std::vector<double> parseBox(const std::string &text)
+        {
+            std::vector<double> box;
+            std::string spaced = text;
+            std::replace(spaced.begin(), spaced.end(), ',', ' ');
+            std::istringstream in(spaced);
+            std::string token;
+            while (in >> token)
+            {
+                char *stop = nullptr;
+                const double value = std::strtod(token.c_str(), &stop);
+                if (stop != token.c_str() + token.size() || !std::isfinite(value))
+                    throw InputError("command line", "--workspace", "numbers; '" + token + "' is not one");
+                box.push_back(value);
+            }
+            if (box.size() != 6 || !(box[0] < box[3] && box[1] < box[4] && box[2] < box[5]))
+                throw InputError("command line", "--workspace",
+                                 "min_x,min_y,min_z,max_x,max_y,max_z with each minimum below its maximum");
+            return box;
+        }
+
+        struct VoxelModel
+        {
+            bool valid{false};
+            double clearance{0.0};
+            std::vector<double> workspace;
+            double voxelSize{0.0};
+            std::vector<double> radii;
+        };
+
+        // The authors' collision model at q: their voxel field's validity and clearance, their radii. Made before
+        // any output, so that a bad option leaves no half-written JSON.
+        VoxelModel voxelModel(const std::map<std::string, std::string> &values,
+                              const std::shared_ptr<const RobotModel> &robot, const Scene &scene,
+                              const ompl::base::SpaceInformationPtr &si, const ompl::base::State *state,
+                              const std::vector<double> &q)
+        {
+            VoxelDistanceField::Options field;
+            if (values.count("--voxel-size"))
+            {
+                field.resolution = parseNumber(values.at("--voxel-size"), "--voxel-size", "a cell side in metres > 0");
+                if (!(field.resolution > 0.0) || !std::isfinite(field.resolution))
+                    throw InputError("command line", "--voxel-size", "a cell side in metres > 0");
+            }
+            auto [low, high] = VoxelClearanceChecker::defaultWorkspace(*robot, field);
+            std::vector<double> box;
+            if (values.count("--workspace"))
+                box = parseBox(values.at("--workspace"));
+            else if (values.count("--request"))
+            {
+                box = loadRequest(values.at("--request")).workspace;
+                if (box.empty())
+                    throw InputError(values.at("--request"), "workspace_parameters",
+                                     "a workspace box (min_corner, max_corner) for --voxel");
+            }
+            if (!box.empty())
+            {
+                low = Eigen::Vector3d(box[0], box[1], box[2]);
+                high = Eigen::Vector3d(box[3], box[4], box[5]);
+            }
+            std::unique_ptr<VoxelClearanceChecker> voxels;
+            try
+            {
+                voxels = std::make_unique<VoxelClearanceChecker>(si, robot, scene, low, high, field);
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw InputError("command line", "--voxel", std::string("a field it can make: ") + e.what());
+            }
+            VoxelModel model;
+            model.valid = voxels->isValid(state);
+            model.clearance = voxels->clearance(state);
+            model.workspace = {low.x(), low.y(), low.z(), high.x(), high.y(), high.z()};
+            model.voxelSize = field.resolution;
+            model.radii.resize(robot->dof());
+            SkeletonRadii(*robot).compute(robot->forwardKinematics(q).data(), model.radii.data());
+            return model;
+        }
     }  // namespace
 
     int runCheck(int argc, char **argv)
     {
         std::map<std::string, std::string> values;
-        const std::vector<std::string> known = {"--robot", "--srdf", "--scene", "--state"};
+        const std::vector<std::string> known = {"--robot",   "--srdf",      "--scene", "--state",
+                                                "--request", "--workspace", "--voxel-size"};
+        bool voxel = false;
         for (int i = 1; i < argc; ++i)
         {
             std::string argument = argv[i];
@@ -86,6 +180,11 @@ namespace burstar::cli
             {
                 std::cout << kCheckUsage;
                 return kExitOk;
+            }
+            if (argument == "--voxel")
+            {
+                voxel = true;
+                continue;
             }
             std::string value;
             bool inlineValue = false;
@@ -110,6 +209,10 @@ namespace burstar::cli
         for (const char *required : {"--robot", "--scene", "--state"})
             if (values.count(required) == 0)
                 throw UsageError(std::string("missing option ") + required + " (try burstar check --help)");
+        if (!voxel && (values.count("--request") || values.count("--workspace") || values.count("--voxel-size")))
+            throw UsageError("--request, --workspace and --voxel-size go with --voxel (try burstar check --help)");
+        if (values.count("--request") && values.count("--workspace"))
+            throw UsageError("give --request or --workspace, not both");
 
         // Library chatter would mix with the JSON on stdout.
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
@@ -127,6 +230,7 @@ namespace burstar::cli
         const bool valid = checker->isValid(state.get());
         ClearanceReport report;
         checker->computeClearance(state.get(), report);
+        const VoxelModel voxels = voxel ? voxelModel(values, robot, scene, si, state.get(), q) : VoxelModel();
 
         JsonWriter json(std::cout, 2);
         json.beginObject();
@@ -148,6 +252,16 @@ namespace burstar::cli
         for (const Joint &joint : robot->joints())
             json.value(joint.name);
         json.endArray();
+        if (voxel)
+        {
+            json.key("voxel").beginObject();
+            json.member("valid", voxels.valid);
+            json.member("clearance", voxels.clearance);
+            json.key("workspace").numbers(voxels.workspace);
+            json.member("voxel_size", voxels.voxelSize);
+            json.endObject();
+            json.key("authors_radii").numbers(voxels.radii);
+        }
         json.endObject();
         return kExitOk;
     }

@@ -64,6 +64,31 @@ namespace burstar
 
     VoxelClearanceChecker::~VoxelClearanceChecker() = default;
 
+    std::pair<Eigen::Vector3d, Eigen::Vector3d>
+    VoxelClearanceChecker::defaultWorkspace(const RobotModel &robot, const VoxelDistanceField::Options &field)
+    {
+        // How far from the root frame's origin any geometry can get, whatever the joint values: along the chain
+        // of joint origins, plus prismatic travel, plus the geometry's offset in its link.
+        std::vector<double> reach(robot.linkCount(), 0.0);
+        double farthest = 0.0;
+        for (std::size_t k = 0; k < robot.linkCount(); ++k)
+        {
+            const Link &link = robot.links()[k];
+            double r = (link.parent >= 0 ? reach[std::size_t(link.parent)] : 0.0) + link.origin.translation().norm();
+            if (link.joint >= 0)
+            {
+                const Joint &joint = robot.joints()[std::size_t(link.joint)];
+                if (joint.type == JointType::Prismatic)
+                    r += std::max(std::abs(joint.lower), std::abs(joint.upper));
+            }
+            reach[k] = r;
+            for (const Shape &shape : link.shapes)
+                farthest = std::max(farthest, r + shape.pose.translation().norm() + shape.boundingRadius());
+        }
+        const double half = field.resolution * std::ceil((farthest + field.maxDistance) / field.resolution);
+        return {Eigen::Vector3d::Constant(-half), Eigen::Vector3d::Constant(half)};
+    }
+
     VoxelClearanceChecker::Work &VoxelClearanceChecker::work() const
     {
         static thread_local Work work;

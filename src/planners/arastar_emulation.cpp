@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/util/Exception.h>
 
 #include "burstar/collision/clearance_checker.h"
@@ -48,28 +50,43 @@ namespace burstar
             return std::make_shared<const RobotModel>(robot.name(), links, robot.joints(), disabled);
         }
 
-        // A bound on how far from the root frame's origin any of the robot's geometry can get, whatever the
-        // joint values: along the chain of joint origins, plus prismatic travel, plus the geometry's offset.
-        double reachBound(const RobotModel &robot)
+        // Bounds within this of +-pi are the authors' +-pi (their URDFs write 3.14159).
+        constexpr double kPiSlack = 1e-4;
+        constexpr double kPi = 3.14159265358979323846;
+
+        // The space with its bounds near +-pi moved to +-pi: a copy of the same structure (RealVector, SO2 and
+        // compound spaces, the ones JointVectorMap maps), so that states of either map to the same joint vectors.
+        ob::StateSpacePtr widenedToPi(const ob::StateSpacePtr &space)
         {
-            std::vector<double> reach(robot.linkCount(), 0.0);
-            double farthest = 0.0;
-            for (std::size_t k = 0; k < robot.linkCount(); ++k)
+            if (auto *real = dynamic_cast<ob::RealVectorStateSpace *>(space.get()))
             {
-                const Link &link = robot.links()[k];
-                double r = link.parent >= 0 ? reach[std::size_t(link.parent)] : 0.0;
-                r += link.origin.translation().norm();
-                if (link.joint >= 0)
+                ob::RealVectorBounds bounds = real->getBounds();
+                for (std::size_t d = 0; d < bounds.low.size(); ++d)
                 {
-                    const Joint &joint = robot.joints()[std::size_t(link.joint)];
-                    if (joint.type == JointType::Prismatic)
-                        r += std::max(std::abs(joint.lower), std::abs(joint.upper));
+                    if (std::abs(bounds.low[d] + kPi) < kPiSlack)
+                        bounds.low[d] = std::min(bounds.low[d], -kPi);
+                    if (std::abs(bounds.high[d] - kPi) < kPiSlack)
+                        bounds.high[d] = std::max(bounds.high[d], kPi);
                 }
-                reach[k] = r;
-                for (const Shape &shape : link.shapes)
-                    farthest = std::max(farthest, r + shape.pose.translation().norm() + shape.boundingRadius());
+                auto copy = std::make_shared<ob::RealVectorStateSpace>(real->getDimension());
+                copy->setBounds(bounds);
+                for (unsigned int d = 0; d < real->getDimension(); ++d)
+                    copy->setDimensionName(d, real->getDimensionName(d));
+                copy->setName(real->getName());
+                return copy;
             }
-            return farthest;
+            if (dynamic_cast<ob::SO2StateSpace *>(space.get()))
+                return space;
+            if (auto *compound = dynamic_cast<ob::CompoundStateSpace *>(space.get()))
+            {
+                auto copy = std::make_shared<ob::CompoundStateSpace>();
+                for (unsigned int i = 0; i < compound->getSubspaceCount(); ++i)
+                    copy->addSubspace(widenedToPi(compound->getSubspace(i)), compound->getSubspaceWeight(i));
+                copy->setName(compound->getName());
+                copy->lock();
+                return copy;
+            }
+            return space;
         }
 
         std::string joinedNumbers(const std::vector<double> &values)
@@ -95,6 +112,8 @@ namespace burstar
             [this] { return getGoalConnectionFirst(); });
         declareParam<std::string>("lattice", this, &ARAStarPlanner::setLattice, &ARAStarPlanner::getLattice,
                                   "anchored,first_state");
+        declareParam<std::string>("limits", this, &ARAStarPlanner::setLimits, &ARAStarPlanner::getLimits,
+                                  "bounds,pi");
         declareParam<std::string>("clearance_model", this, &ARAStarPlanner::setClearanceModel,
                                   &ARAStarPlanner::getClearanceModel, "exact,voxel");
         declareParam<std::string>("edge_check", this, &ARAStarPlanner::setEdgeCheck, &ARAStarPlanner::getEdgeCheck,
@@ -163,6 +182,13 @@ namespace burstar
         if (model != "exact" && model != "voxel")
             throw ompl::Exception(getName() + ": clearance_model: expected 'exact' or 'voxel', got '" + model + "'");
         collision_.voxel = model == "voxel";
+    }
+
+    void ARAStarPlanner::setLimits(const std::string &limits)
+    {
+        if (limits != "bounds" && limits != "pi")
+            throw ompl::Exception(getName() + ": limits: expected 'bounds' or 'pi', got '" + limits + "'");
+        collision_.piLimits = limits == "pi";
     }
 
     void ARAStarPlanner::setEdgeCheck(const std::string &check)
@@ -252,41 +278,33 @@ namespace burstar
         searchRobot_ = exact ? exact->robotModel() : nullptr;
         searchSiSettings_ = collision_;
         searchSi_ = si_;
-        if (!collision_.voxel && !collision_.waypointEdges && collision_.baseRadius == 0.0)
+        searchMap_ = std::make_unique<JointVectorMap>(si_->getStateSpace());
+        if (!collision_.voxel && !collision_.waypointEdges && !collision_.piLimits && collision_.baseRadius == 0.0)
             return;
         if (!exact)
         {
             searchSi_.reset();
-            throw ompl::Exception(getName() + ": clearance_model = voxel, edge_check = waypoint and base_radius need "
-                                              "burstar's ClearanceValidityChecker (its robot and scene) as the "
-                                              "space information's validity checker");
+            throw ompl::Exception(getName() + ": clearance_model = voxel, edge_check = waypoint, limits = pi and "
+                                              "base_radius need burstar's ClearanceValidityChecker (its robot and "
+                                              "scene) as the space information's validity checker");
         }
         const std::shared_ptr<const RobotModel> robot =
             collision_.baseRadius > 0.0 ? withBaseRadius(*exact->robotModel(), collision_.baseRadius)
                                         : exact->robotModel();
-        auto si = std::make_shared<ob::SpaceInformation>(si_->getStateSpace());
+        auto si = std::make_shared<ob::SpaceInformation>(collision_.piLimits ? widenedToPi(si_->getStateSpace())
+                                                                             : si_->getStateSpace());
         ob::StateValidityCheckerPtr checker;
         if (collision_.voxel)
         {
-            Eigen::Vector3d low, high;
-            if (collision_.workspace.empty())
-            {
-                // Whole cells around the root frame's origin, so that cell centres lie on multiples of the cell
-                // side, as they do in the authors' box [-1, 1]^3.
-                const double half =
-                    collision_.voxelSize * std::ceil((reachBound(*robot) + collision_.voxelMaxDistance) /
-                                                     collision_.voxelSize);
-                low = Eigen::Vector3d::Constant(-half);
-                high = Eigen::Vector3d::Constant(half);
-            }
-            else
+            VoxelDistanceField::Options field;
+            field.resolution = collision_.voxelSize;
+            field.maxDistance = collision_.voxelMaxDistance;
+            auto [low, high] = VoxelClearanceChecker::defaultWorkspace(*robot, field);
+            if (!collision_.workspace.empty())
             {
                 low = Eigen::Vector3d(collision_.workspace[0], collision_.workspace[1], collision_.workspace[2]);
                 high = Eigen::Vector3d(collision_.workspace[3], collision_.workspace[4], collision_.workspace[5]);
             }
-            VoxelDistanceField::Options field;
-            field.resolution = collision_.voxelSize;
-            field.maxDistance = collision_.voxelMaxDistance;
             try
             {
                 checker = std::make_shared<VoxelClearanceChecker>(si, robot, exact->scene(), low, high, field);
@@ -297,7 +315,7 @@ namespace burstar
                 throw ompl::Exception(getName() + ": voxel field: " + e.what());
             }
         }
-        else if (collision_.baseRadius > 0.0)
+        else if (collision_.baseRadius > 0.0 || collision_.piLimits)
             checker = std::make_shared<ClearanceValidityChecker>(si, robot, exact->scene(), exact->options());
         else
             checker = si_->getStateValidityChecker();
@@ -310,5 +328,6 @@ namespace burstar
         si->setup();
         searchSi_ = si;
         searchRobot_ = robot;
+        searchMap_ = std::make_unique<JointVectorMap>(si->getStateSpace());
     }
 }  // namespace burstar

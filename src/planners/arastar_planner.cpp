@@ -187,6 +187,7 @@ namespace burstar
         graphOptions_.lattice = authors ? JointLattice::Identity::FirstState : JointLattice::Identity::AnchoredGrid;
         collision_.voxel = authors;
         collision_.waypointEdges = authors;
+        collision_.piLimits = authors;
         collision_.baseRadius = 0.0;
         applyPreset(preset);
     }
@@ -287,7 +288,7 @@ namespace burstar
         // Made here rather than in setup() so that parameters changed between solves take effect.
         ensureSearchSpace();
         generator_ = makeSuccessorGenerator();
-        graph_ = std::make_unique<JointLatticeGraph>(searchSi_, *map_, *generator_);
+        graph_ = std::make_unique<JointLatticeGraph>(searchSi_, *searchMap_, *generator_);
         graph_->reset(startValues.data(), targets, graphOptions_, std::move(inRegion));
         heuristic_.reset();
         guideTime_ = 0.0;
@@ -299,7 +300,7 @@ namespace burstar
             const auto started = std::chrono::steady_clock::now();
             const double limit = std::min(planningTime_, guideTimeLimit_);
             const auto stop = [&] { return ptc() || secondsSince(started) >= limit; };
-            const auto guide = findGuidePath(searchSi_, *map_, startValues, targets.front(), seed_, stop);
+            const auto guide = findGuidePath(searchSi_, *searchMap_, startValues, targets.front(), seed_, stop);
             guideTime_ = secondsSince(started);
             if (guide.empty())
                 OMPL_WARN("%s: no guide path found in %.3f s: using the joint-distance heuristic",
@@ -346,6 +347,8 @@ namespace burstar
             if (graph_->isTerminal(id))
                 continue;
             map_->fromVector(graph_->lattice().values(id), state);
+            if (collision_.piLimits)
+                si_->enforceBounds(state);  // a state the authors' +-pi admits, up to 1e-4 beyond the bounds
             path->append(state);
         }
         si_->freeState(state);

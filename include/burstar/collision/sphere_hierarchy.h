@@ -10,8 +10,8 @@ namespace burstar
     /// builds the tree of each link (the authors' code; burstar's emulation of it, docs/algorithm.md): a node
     /// over several spheres splits them at their centroid along the longest axis of their centres' bounding box
     /// (in halves when one side would be empty), and its sphere is the smaller of two: centred at the centroid
-    /// and reaching the farthest sphere, or the smallest sphere holding its two children. A node enclosing a
-    /// sphere makes a check of that sphere unnecessary when the node itself is clear.
+    /// and reaching the farthest sphere, or the smallest sphere holding its two children. Either way a node
+    /// holds every sphere below it (not always its child nodes' spheres), so where a node is clear, so are they.
     ///
     /// Centres are in whatever frame the caller uses (a link's frame); the tree is immutable once built.
     class SphereHierarchy

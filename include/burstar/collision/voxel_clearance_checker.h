@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <ompl/base/StateValidityChecker.h>
@@ -51,6 +52,12 @@ namespace burstar
         const RobotModel &robot() const { return *robot_; }
         const VoxelDistanceField &field() const { return field_; }
         const JointVectorMap &jointMap() const { return map_; }
+
+        /// The box a field covers when none is given: centred at the root frame's origin, every point the robot
+        /// can reach grown by the field's distance cap, in whole cells (so that cell centres lie on multiples of
+        /// the cell side, as in the authors' box [-1, 1]^3, and the field's border never counts). Min, max.
+        static std::pair<Eigen::Vector3d, Eigen::Vector3d> defaultWorkspace(const RobotModel &robot,
+                                                                           const VoxelDistanceField::Options &field);
 
         std::size_t distanceQueries() const { return distanceQueries_.load(std::memory_order_relaxed); }
         std::size_t collisionChecks() const { return collisionChecks_.load(std::memory_order_relaxed); }

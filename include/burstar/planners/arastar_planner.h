@@ -24,8 +24,8 @@ namespace burstar
     /// repair_time [s, measured from the start of solve; repair_time 0 stops at the first solution; both
     /// unbounded by default], goal_connection, goal_samples (targets drawn from a sampleable goal region),
     /// max_states (a memory budget), preset ("default", "paper" or "authors"), and the pieces of the emulation
-    /// of the authors' implementation, each switchable on its own: costs, ties, incons, goal_connection_first, lattice,
-    /// clearance_model, edge_check, base_radius, voxel_size, voxel_max_distance, workspace.
+    /// of the authors' implementation, each switchable on its own: costs, ties, incons, goal_connection_first,
+    /// lattice, limits, clearance_model, edge_check, base_radius, voxel_size, voxel_max_distance, workspace.
     class ARAStarPlanner : public ompl::base::Planner
     {
     public:
@@ -99,6 +99,11 @@ namespace burstar
         /// 0.05 m of sphere motion (WaypointMotionValidator).
         void setEdgeCheck(const std::string &check);
         std::string getEdgeCheck() const { return collision_.waypointEdges ? "waypoint" : "joint"; }
+        /// "bounds": joints move within the state space's bounds. "pi": a bound within 1e-4 of +-pi is taken as
+        /// +-pi itself, as in the authors' code (their arms' URDFs say +-3.14159, yet states at +-pi occur in their
+        /// searches); published paths are clamped to the bounds (by at most 1e-4).
+        void setLimits(const std::string &limits);
+        std::string getLimits() const { return collision_.piLimits ? "pi" : "bounds"; }
         /// Metres: the radius of the spheres on links no joint moves (the base); 0 keeps the robot's own.
         void setBaseRadius(double metres);
         double getBaseRadius() const { return collision_.baseRadius; }
@@ -141,7 +146,9 @@ namespace burstar
         /// Applies the preset ("default", "paper" or "authors") to the subclass's own parameters.
         virtual void applyPreset(const std::string &preset) { (void)preset; }
 
-        const JointVectorMap &jointMap() const { return *map_; }
+        /// The joint vectors of the search's states (searchSpaceInformation()'s space; the problem's bounds, or
+        /// wider with limits = pi).
+        const JointVectorMap &jointMap() const { return *searchMap_; }
         /// The space information the search checks states and edges in: the problem's, or one of the planner's
         /// own on the same state space when clearance_model, edge_check or base_radius say so. Valid from the
         /// start of a search.
@@ -155,13 +162,15 @@ namespace burstar
         {
             bool voxel{false};
             bool waypointEdges{false};
+            bool piLimits{false};
             double baseRadius{0.0};
             double voxelSize{0.02};
             double voxelMaxDistance{1.0};
             std::vector<double> workspace;  ///< min xyz, max xyz; empty: the robot's reach
             bool operator==(const CollisionSettings &o) const
             {
-                return voxel == o.voxel && waypointEdges == o.waypointEdges && baseRadius == o.baseRadius &&
+                return voxel == o.voxel && waypointEdges == o.waypointEdges && piLimits == o.piLimits &&
+                       baseRadius == o.baseRadius &&
                        voxelSize == o.voxelSize && voxelMaxDistance == o.voxelMaxDistance &&
                        workspace == o.workspace;
             }
@@ -198,6 +207,7 @@ namespace burstar
         CollisionSettings searchSiSettings_;  ///< what searchSi_ was made for
         ompl::base::SpaceInformationPtr searchSi_;
         std::shared_ptr<const RobotModel> searchRobot_;
+        std::unique_ptr<JointVectorMap> searchMap_;  ///< joint vectors of searchSi_'s states
 
         std::unique_ptr<JointVectorMap> map_;
         std::unique_ptr<SuccessorGenerator> generator_;
