@@ -130,7 +130,8 @@ def authors_config_text(dof, difficulty, number, length):
             "%s.primitive_length = %r  # %d deg" % (planner, math.radians(length), length),
         ]
         if AUTHORS_BASE_RADIUS[dof]:
-            lines.append("%s.base_radius = %g  # the authors' collision model file" % (planner, AUTHORS_BASE_RADIUS[dof]))
+            lines.append("%s.base_radius = %g  # the authors' collision model file" % (
+                planner, AUTHORS_BASE_RADIUS[dof]))
         if planner == "burarastar":
             lines.append("%s.d_crit = %g" % (planner, D_CRIT))
     return "\n".join(lines) + "\n"
@@ -140,6 +141,9 @@ def authors_config_text(dof, difficulty, number, length):
 # the paper's heuristic) each piece of the emulation switched on alone, and from preset = authors each switched off;
 # first solution only, a generous planning time (counts are what is compared; the authors' own limit was 60 s).
 # name -> (planners, parameters). "search" = lattice, costs, ties and the order of the goal connection together.
+# The authors' planners differ in their limits: the bur planner reaches +-pi, the fixed-primitive one keeps the URDF's
+# +-3.14159 (the preset). exact+limits gives both planners +-pi; against exact's fixed primitives, its burs show the
+# asymmetry of the authors' planners.
 ABLATION_PLANNING_TIME = 300
 ABLATION_FROM_DEFAULT = [
     ("exact", "both", {}),
@@ -158,7 +162,8 @@ ABLATION_FROM_AUTHORS = [
     ("authors-voxel", "both", {"clearance_model": "exact"}),
     ("authors-offset", "bur", {"clearance_offset": 0}),
     ("authors-waypoint", "both", {"edge_check": "joint"}),
-    ("authors-limits", "both", {"limits": "bounds"}),
+    ("authors-limits", "bur", {"limits": "bounds"}),
+    ("authors+fixed_limits", "fixed", {"limits": "pi"}),
     ("authors-radii", "bur", {"radii": "axis"}),
     ("authors-search", "both", {"costs": "euclidean", "ties": "smaller_h", "incons": "once", "lattice": "anchored",
                                 "goal_connection_first": 0}),
@@ -193,7 +198,8 @@ def ablation_config_text(difficulty, number, length):
     for base, variants in (("default", ABLATION_FROM_DEFAULT), ("authors", ABLATION_FROM_AUTHORS)):
         for name, planners, params in variants:
             for planner, short in (("latticearastar", "Fixed"), ("burarastar", "Bur")):
-                if planners == "bur" and planner != "burarastar":
+                if (planners == "bur" and planner != "burarastar") or (
+                        planners == "fixed" and planner != "latticearastar"):
                     continue
                 settings = dict(params)
                 if settings.get("goal_connection_first") == "first":

@@ -133,6 +133,7 @@ TEST_F(AuthorsPreset, SetsEveryPieceAndTheOtherPresetsResetThem)
     ASSERT_TRUE(fixed.params().setParam("preset", "authors"));
     EXPECT_EQ(param(fixed, "goal_connection_first"), "1");
     EXPECT_EQ(param(fixed, "clearance_model"), "voxel");
+    EXPECT_EQ(param(fixed, "limits"), "bounds");  // the authors' baseline checks the URDF's limits
     ASSERT_TRUE(fixed.params().setParam("preset", "default"));
     EXPECT_EQ(param(fixed, "goal_connection_first"), "0");
 }
@@ -252,4 +253,66 @@ TEST_F(AuthorsPreset, ReproducesThePapersTableOneAndNearlyTablesTwoAndThree)
                 }
                 EXPECT_NEAR(ours.length, theirs.c, 0.005);
             }
+}
+
+namespace
+{
+    // authors_summary_7dof.csv: scenario,m_prim_deg,planner,runs,solved_runs,t_init_s_median,n_init_median,...
+    std::map<std::string, unsigned long> authors7dof()
+    {
+        std::map<std::string, unsigned long> rows;
+        std::ifstream file(burstar_test::configsDir() + "benchmarks/paper/reference/authors_summary_7dof.csv");
+        std::string line;
+        std::getline(file, line);
+        while (std::getline(file, line))
+        {
+            std::stringstream fields(line);
+            std::vector<std::string> f;
+            std::string field;
+            while (std::getline(fields, field, ','))
+                f.push_back(field);
+            if (f.size() >= 7 && f[4] != "0")
+                rows[f[0] + "/" + f[1] + "/" + f[2]] = std::stoul(f[6]);
+        }
+        return rows;
+    }
+
+    template <typename Planner>
+    std::uint64_t firstSolution7dof(int scene, int degrees, const std::string &limits = "")
+    {
+        auto problem = burstar_test::loadPlanar(7, scene);
+        auto planner = std::make_shared<Planner>(problem.setup->getSpaceInformation());
+        EXPECT_TRUE(planner->params().setParam("preset", "authors"));
+        if (!limits.empty())
+            EXPECT_TRUE(planner->params().setParam("limits", limits));
+        planner->setWorkspace(problem.request.workspace);
+        planner->setBaseRadius(0.1);  // the authors' collision model file (configs/benchmarks/paper_authors/)
+        planner->setEpsilon(50.0);
+        planner->setPrimitiveLength(degrees * kDegree);
+        planner->setRepairTime(0.0);
+        problem.setup->setPlanner(planner);
+        problem.setup->setup();
+        problem.setup->solve(600.0);
+        EXPECT_TRUE(problem.setup->haveExactSolutionPath());
+        return planner->firstSolutionExpansions();
+    }
+}  // namespace
+
+TEST_F(AuthorsPreset, ReproducesTheAuthorsSevenDofFirstSolutions)
+{
+    // The authors' medians (deterministic: all 100 of their runs agree): 7DoF_EASY at every length with both
+    // planners, and 7DoF_MEDIUM at 12 degrees, where the lattice from joint 1 = 0 reaches 180 degrees: burs with
+    // the preset's limits = pi, the authors' fixed-primitive count only if their baseline reached it too (it
+    // checks the URDF's +-3.14159, and at 10 degrees it did not: docs/results.md).
+    const auto authors = authors7dof();
+    ASSERT_EQ(authors.size(), 34u);  // the rows with a solution
+    for (int degrees = 5; degrees <= 12; ++degrees)
+    {
+        SCOPED_TRACE("7DoF_EASY at " + std::to_string(degrees) + " deg");
+        const std::string key = "7DoF_EASY/" + std::to_string(degrees) + "/";
+        EXPECT_EQ(firstSolution7dof<LatticeARAstar>(1, degrees), authors.at(key + "fixed"));
+        EXPECT_EQ(firstSolution7dof<BurARAstar>(1, degrees), authors.at(key + "bur"));
+    }
+    EXPECT_EQ(firstSolution7dof<LatticeARAstar>(2, 12, "pi"), authors.at("7DoF_MEDIUM/12/fixed"));
+    EXPECT_EQ(firstSolution7dof<BurARAstar>(2, 12), authors.at("7DoF_MEDIUM/12/bur"));
 }

@@ -246,7 +246,8 @@ namespace
 
     TEST_F(BenchCliTest, CommittedStudiesLoad)
     {
-        // Every generated config of the paper's study, of the quick subset and of the beyond-the-paper study
+        // Every generated config of the paper's study, of the quick subset, of the beyond-the-paper study and of the
+        // study with preset = authors
         // loads, and its planners accept their parameters; --dry-run stops before the first run.
         const std::string benchmarks = quoted(std::string(BURSTAR_SOURCE_DIR) + "/configs/benchmarks");
         const Result paper = cli("bench " + benchmarks + "/paper/*.cfg --dry-run");
@@ -260,6 +261,11 @@ namespace
         ASSERT_EQ(beyond.exitCode, 0) << beyond.output;
         EXPECT_NE(beyond.output.find("8 experiments, 72 runs"), std::string::npos) << beyond.output;
         EXPECT_NE(beyond.output.find("Bur_joint_layers5"), std::string::npos) << beyond.output;
+        // The study with the emulation of the authors' implementation (its ablation's 120 instances are the same
+        // parameters in other combinations, each setting up a voxel field: left out here for time).
+        const Result authors = cli("bench " + benchmarks + "/paper_authors/*.cfg --dry-run");
+        ASSERT_EQ(authors.exitCode, 0) << authors.output;
+        EXPECT_NE(authors.output.find("51 experiments, 102 runs"), std::string::npos) << authors.output;
     }
 
     TEST_F(BenchCliTest, UsageErrors)

@@ -515,7 +515,8 @@ TEST(CheckCli, VoxelPrintsTheAuthorsFieldClearanceBesideTheExactOne)
     RunResult bad = runCli("check " + robotOption(2) + " --scene " + scenePath(2, 1) + " --state 0.5,-0.3 --request " +
                            request);
     EXPECT_EQ(bad.exitCode, 2) << bad.err;
-    bad = runCli("check " + robotOption(2) + " --scene " + scenePath(2, 1) + " --state 0.5,-0.3 --voxel --workspace 1,2");
+    bad = runCli("check " + robotOption(2) + " --scene " + scenePath(2, 1) +
+                 " --state 0.5,-0.3 --voxel --workspace 1,2");
     EXPECT_EQ(bad.exitCode, 1) << bad.err;
     EXPECT_NE(bad.err.find("--workspace"), std::string::npos) << bad.err;
     EXPECT_TRUE(bad.out.empty()) << bad.out;

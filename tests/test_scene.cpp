@@ -464,10 +464,12 @@ namespace
 
             {"request_not_a_map", FileKind::Request, "just text\n", {"expected a MoveIt MotionPlanRequest"}},
             {"workspace_two_numbers", FileKind::Request,
-             std::string(goodStart) + goodGoal + "workspace_parameters: {min_corner: [0, 0], max_corner: [1, 1, 1]}\n",
+             std::string(goodStart) + goodGoal +
+                 "workspace_parameters: {min_corner: [0, 0], max_corner: [1, 1, 1]}\n",
              {"workspace_parameters.min_corner", "3 numbers, got 2"}},
             {"workspace_inside_out", FileKind::Request,
-             std::string(goodStart) + goodGoal + "workspace_parameters: {min_corner: [0, 0, 2], max_corner: [1, 1, 1]}\n",
+             std::string(goodStart) + goodGoal +
+                 "workspace_parameters: {min_corner: [0, 0, 2], max_corner: [1, 1, 1]}\n",
              {"workspace_parameters.max_corner", "above min_corner"}},
             {"start_lengths_differ", FileKind::Request,
              std::string("start_state: {joint_state: {name: [a, b], position: [0]}}\n") + goodGoal,

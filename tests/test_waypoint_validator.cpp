@@ -101,7 +101,8 @@ TEST(WaypointMotionValidator, BoundsAreSmplsSphereMotionPerRadian)
     EXPECT_NEAR(bounds[1], 0.42, 0.005);
 
     // A joint nearer the tip carries less, and every joint carries something on the 7-DoF arm.
-    const std::vector<double> seven = WaypointMotionValidator::motionBounds(*loadRobot(burstar_test::planarRobotFile(7)));
+    const std::vector<double> seven =
+        WaypointMotionValidator::motionBounds(*loadRobot(burstar_test::planarRobotFile(7)));
     ASSERT_EQ(seven.size(), 7u);
     for (std::size_t j = 0; j + 1 < seven.size(); ++j)
         EXPECT_GT(seven[j], seven[j + 1]);

@@ -6,6 +6,12 @@ namespace burstar
     {
     }
 
+    void LatticeARAstar::applyPreset(const std::string &preset)
+    {
+        setGoalConnectionFirst(preset != "default");
+        setLimits("bounds");
+    }
+
     std::unique_ptr<SuccessorGenerator> LatticeARAstar::makeSuccessorGenerator()
     {
         return std::make_unique<FixedPrimitives>();

@@ -27,7 +27,8 @@ namespace burstar
     /// - Clearance (clearance, computeClearance): the minimum over all spheres, the fixed base's included, of
     ///   field(centre) - radius; 0 as soon as one sphere reads below its radius. Any further margin (the
     ///   authors' one voxel) is the caller's (BurARAstar's clearance_offset). The enclosing radii reported
-    ///   are RobotModel's, distances to the joint axes; no per-link profile.
+    ///   are RobotModel's, distances to the joint axes; no per-link profile. A query costs one field lookup
+    ///   per sphere and never stops early.
     ///
     /// Thread-safe: all state is const, work memory is per thread.
     class VoxelClearanceChecker : public ompl::base::StateValidityChecker, public ClearanceProvider

@@ -100,8 +100,8 @@ namespace burstar
         void setEdgeCheck(const std::string &check);
         std::string getEdgeCheck() const { return collision_.waypointEdges ? "waypoint" : "joint"; }
         /// "bounds": joints move within the state space's bounds. "pi": a bound within 1e-4 of +-pi is taken as
-        /// +-pi itself, as in the authors' code (their arms' URDFs say +-3.14159, yet states at +-pi occur in their
-        /// searches); published paths are clamped to the bounds (by at most 1e-4).
+        /// +-pi itself, as the authors' bur planner does (it checks |q| <= pi where their fixed-primitive planner
+        /// checks the URDF's +-3.14159); published paths are clamped to the bounds (by at most 1e-4).
         void setLimits(const std::string &limits);
         std::string getLimits() const { return collision_.piLimits ? "pi" : "bounds"; }
         /// Metres: the radius of the spheres on links no joint moves (the base); 0 keeps the robot's own.

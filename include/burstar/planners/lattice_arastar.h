@@ -13,7 +13,8 @@ namespace burstar
 
     protected:
         std::unique_ptr<SuccessorGenerator> makeSuccessorGenerator() override;
-        /// The authors' fixed-primitive planner tries the goal connection first.
-        void applyPreset(const std::string &preset) override { setGoalConnectionFirst(preset != "default"); }
+        /// The authors' fixed-primitive planner tries the goal connection first, and checks its moves against the
+        /// URDF's limits (their bur planner against +-pi).
+        void applyPreset(const std::string &preset) override;
     };
 }  // namespace burstar
