@@ -20,9 +20,7 @@ namespace burstar
     struct VoxelClearanceChecker::Work
     {
         std::uint64_t owner{0};
-        bool ready{false};                  ///< poses hold a placement
-        std::vector<double> placed;         ///< joint values of the poses
-        std::vector<Eigen::Isometry3d> poses;
+        ChainPoses chain;                   ///< the link poses of the last placement
         std::vector<char> clear;            ///< per entry of links_: its tree is clear at the current poses
         std::vector<double> q;              ///< the joint vector of the state being checked
         std::vector<int> stack;
@@ -95,9 +93,7 @@ namespace burstar
         if (work.owner != id_)
         {
             work.owner = id_;
-            work.ready = false;
-            work.placed.assign(robot_->dof(), 0.0);
-            work.poses.resize(robot_->linkCount());
+            work.chain.invalidate();
             work.clear.assign(links_.size(), 0);
             work.q.resize(robot_->dof());
         }
@@ -114,24 +110,16 @@ namespace burstar
     void VoxelClearanceChecker::place(const double *q) const
     {
         Work &w = work();
-        std::size_t first = 0;
         const std::size_t n = robot_->dof();
-        if (!w.ready)
-        {
-            robot_->forwardKinematics(q, w.poses.data());
-            std::copy(q, q + n, w.placed.begin());
-            std::fill(w.clear.begin(), w.clear.end(), 0);
-            w.ready = true;
-            return;
-        }
-        while (first < n && w.placed[first] == q[first])
+        const bool known = !w.chain.jointValues.empty();
+        std::size_t first = 0;
+        while (known && first < n && w.chain.jointValues[first] == q[first])
             ++first;
-        if (first == n)
+        if (known && first == n)
             return;
-        robot_->forwardKinematics(q, w.poses.data(), first);
-        std::copy(q + first, q + n, w.placed.begin() + std::ptrdiff_t(first));
+        robot_->kinematics().update(q, w.chain);
         for (std::size_t i = 0; i < links_.size(); ++i)
-            if (robot_->moves(first, std::size_t(links_[i].link)))
+            if (!known || robot_->moves(first, std::size_t(links_[i].link)))
                 w.clear[i] = 0;
     }
 
@@ -143,7 +131,7 @@ namespace burstar
             if (w.clear[i])
                 continue;
             const LinkSpheres &spheres = links_[i];
-            const Eigen::Isometry3d &pose = w.poses[std::size_t(spheres.link)];
+            const Eigen::Isometry3d &pose = w.chain.poses[std::size_t(spheres.link)];
             w.stack.assign(1, spheres.tree.rootIndex());
             while (!w.stack.empty())
             {
@@ -168,7 +156,7 @@ namespace burstar
         double nearest = std::numeric_limits<double>::infinity();
         for (const LinkSpheres &spheres : links_)
         {
-            const Eigen::Isometry3d &pose = w.poses[std::size_t(spheres.link)];
+            const Eigen::Isometry3d &pose = w.chain.poses[std::size_t(spheres.link)];
             for (std::size_t s = 0; s < spheres.centres.size(); ++s)
             {
                 const double d = field_.distance(pose * spheres.centres[s]) - spheres.radii[s];
@@ -217,7 +205,7 @@ namespace burstar
         report.clearance = sphereClearance();
         report.stoppedEarly = false;
         report.jointRadii.resize(robot_->dof());
-        robot_->enclosingRadii(work().poses.data(), report.jointRadii.data());
+        robot_->enclosingRadii(work().chain.poses.data(), report.jointRadii.data());
         report.linkDistance.clear();
         report.linkNearestOnRobot.clear();
         report.linkNearestOnWorld.clear();

@@ -26,6 +26,15 @@ namespace burstar
     /// max_states (a memory budget), preset ("default", "paper" or "authors"), and the pieces of the emulation
     /// of the authors' implementation, each switchable on its own: costs, ties, incons, goal_connection_first,
     /// lattice, limits, clearance_model, edge_check, base_radius, voxel_size, voxel_max_distance, workspace.
+    ///
+    /// The anytime contract, as OMPL's RRTstar and BITstar keep it: every solve() that returns EXACT_SOLUTION
+    /// leaves the best path found in the problem definition (published again when the caller cleared the
+    /// solutions), marked optimized when the objective's cost threshold is met (opt->isSatisfied). A solve()
+    /// without clear() goes on with the same search and never publishes a worse path; it returns as soon as the
+    /// threshold is met, and otherwise repairs until epsilon reaches its final value or the termination condition
+    /// holds. A start or goal changed on the problem definition starts a new search and takes the previous
+    /// query's paths out of it. clearQuery() is clear(): the lattice and the search are anchored at the start and
+    /// made for the goal, so nothing carries over.
     class ARAStarPlanner : public ompl::base::Planner
     {
     public:
@@ -127,6 +136,9 @@ namespace burstar
         double currentEpsilon() const { return epsilon_.load(); }
         double bestCost() const { return bestCost_.load(); }
         bool searchExhausted() const { return exhausted_; }
+        /// The last iteration ran at the final epsilon (1 by default) on an admissible heuristic: the path is the
+        /// cheapest in the lattice. Not OMPL's "optimized", which means the objective's threshold is met.
+        bool latticeOptimal() const;
         bool memoryLimitReached() const { return memoryLimitHit_; }
 
         /// Expanded states in order of first expansion (joint values), recorded when record is set before
@@ -180,7 +192,21 @@ namespace burstar
         void ensureSearchSpace();
 
         ompl::base::PlannerStatus startSearch(const ompl::base::PlannerTerminationCondition &ptc);
-        void publishSolution();
+        void continueSearch(const ompl::base::PlannerTerminationCondition &ptc,
+                            std::chrono::steady_clock::time_point started);
+        /// The search's path, kept and published if it is better than the best so far by the objective.
+        void offerPath();
+        void addSolution(const ompl::base::Cost &cost);
+        /// Adds the best path to the problem definition unless it holds it already, with its current flag.
+        void publishBest();
+        void takeObjective();
+        bool objectiveSatisfied() const;
+        bool heuristicAdmissible() const;
+        /// Whether the problem definition's start or goal differs from those the search was made for.
+        bool queryChanged() const;
+        /// A new search for a changed start or goal; the previous query's paths leave the problem definition.
+        void startNewQuery();
+        void forgetSearch();
         void updateProgress();
         void releaseSearch();
 
@@ -219,12 +245,18 @@ namespace burstar
         std::unique_ptr<ARAStar> search_;
         ompl::base::OptimizationObjectivePtr opt_;
         bool searchStarted_{false};
+        bool iterationSolved_{false};  ///< the current iteration has succeeded: nextIteration() comes next
+        // The query the search answers.
+        std::weak_ptr<const ompl::base::ProblemDefinition> queryProblem_;
+        ompl::base::GoalPtr queryGoal_;
+        std::vector<double> queryStart_;
+        std::vector<double> queryGoalState_;  ///< a GoalState's state, which can change in place
         ompl::base::State *goalScratch_{nullptr};  ///< for goal-region tests of lattice states
         std::size_t latticeStates_{0};
 
         double firstSolutionTime_{0.0};
         std::uint64_t firstSolutionExpansions_{0};
-        double publishedCost_;
+        ompl::base::PathPtr bestPath_;  ///< the best path of this query by the objective, null before one
         bool exhausted_{false};
         bool memoryLimitHit_{false};
 

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "burstar/robot/kinematic_chain.h"
 #include "burstar/robot/shape.h"
 
 namespace burstar
@@ -62,12 +63,10 @@ namespace burstar
 
         /// World (root-frame) pose of every link at configuration q (dof() values). poses must hold
         /// linkCount() entries; nothing is allocated.
-        void forwardKinematics(const double *q, Eigen::Isometry3d *poses) const;
-        /// The same for the links joint firstChanged moves, the other poses kept: for poses made for a
-        /// configuration that equals q in every joint before firstChanged. The result is forwardKinematics'
-        /// exactly.
-        void forwardKinematics(const double *q, Eigen::Isometry3d *poses, std::size_t firstChanged) const;
+        void forwardKinematics(const double *q, Eigen::Isometry3d *poses) const { chain_.forward(q, poses); }
         std::vector<Eigen::Isometry3d> forwardKinematics(const std::vector<double> &q) const;
+        /// The chain behind forwardKinematics, also incrementally (KinematicChain::update).
+        const KinematicChain &kinematics() const { return chain_; }
 
         /// True when joint j's motion moves link k (k lies in the subtree below joint j).
         bool moves(std::size_t joint, std::size_t link) const { return moves_[joint * links_.size() + link]; }
@@ -86,13 +85,11 @@ namespace burstar
         void enclosingRadii(const Eigen::Isometry3d *poses, double *jointRadii, double *linkRadii = nullptr) const;
 
     private:
-        // pose of link k from its parent's and its joint value.
-        void placeLink(std::size_t k, const double *q, Eigen::Isometry3d *poses) const;
-
         std::string name_;
         std::vector<Link> links_;
         std::vector<Joint> joints_;
         std::vector<char> moves_;
         std::vector<std::pair<int, int>> selfPairs_;
+        KinematicChain chain_;  // made once the links and joints have passed their checks
     };
 }  // namespace burstar
