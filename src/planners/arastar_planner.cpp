@@ -50,7 +50,7 @@ namespace burstar
         graphOptions_.lazyEdges = kLazyEdgesByDefault;
 
         declareParam<std::string>("preset", this, &ARAStarPlanner::setPreset, &ARAStarPlanner::getPreset,
-                                  "default,paper");
+                                  "default,paper,authors");
         declareParam<double>("epsilon", this, &ARAStarPlanner::setEpsilon, &ARAStarPlanner::getEpsilon,
                              "1.:1.:100.");
         declareParam<double>("delta_epsilon", this, &ARAStarPlanner::setDeltaEpsilon,
@@ -83,6 +83,7 @@ namespace burstar
         planner_params::declareWholeNumber<unsigned long>(
             *this, "max_states", [this](unsigned long count) { setMaxStates(count); },
             [this] { return getMaxStates(); }, 0ul);
+        declareEmulationParams();
 
         addPlannerProgressProperty("best cost REAL", [this] { return toString(bestCost_.load()); });
         addPlannerProgressProperty("epsilon REAL", [this] { return toString(epsilon_.load()); });
@@ -179,19 +180,25 @@ namespace burstar
 
     void ARAStarPlanner::setPreset(const std::string &preset)
     {
-        if (preset != "default" && preset != "paper")
-            throw ompl::Exception(getName() + ": preset: expected 'default' or 'paper', got '" + preset + "'");
-        const bool paper = preset == "paper";
+        if (preset != "default" && preset != "paper" && preset != "authors")
+            throw ompl::Exception(getName() + ": preset: expected 'default', 'paper' or 'authors', got '" + preset +
+                                  "'");
+        // paper: the authors' search on burstar's geometry; authors: their collision model and lattice too.
+        const bool paper = preset != "default";
+        const bool authors = preset == "authors";
         preset_ = preset;
-        searchOptions_.tieBreak = paper ? ARAStar::TieBreak::None : ARAStar::TieBreak::SmallerHeuristic;
-        searchOptions_.truncateInflatedHeuristic = paper;
-        graphOptions_.edgeCost = paper ? EdgeCost::AuthorsL1 : EdgeCost::Euclidean;
-        heuristicScale_ = paper ? 1000.0 : 1.0;
+        setCosts(paper ? "authors" : "euclidean");
+        setTies(paper ? "smpl" : "smaller_h");
         graphOptions_.lazyEdges = !paper && kLazyEdgesByDefault;
         if (paper)
             useExperience_ = false;
-        truncateHeuristic_ = paper;
-        applyPreset(paper);
+        setIncons(authors ? "smpl" : "once");
+        graphOptions_.lattice = authors ? JointLattice::Identity::FirstState : JointLattice::Identity::AnchoredGrid;
+        collision_.voxel = authors;
+        collision_.waypointEdges = authors;
+        collision_.piLimits = authors;
+        collision_.baseRadius = 0.0;
+        applyPreset(preset);
     }
 
     void ARAStarPlanner::setup()
@@ -199,6 +206,7 @@ namespace burstar
         Planner::setup();
         map_ = std::make_unique<JointVectorMap>(si_->getStateSpace());
         forgetSearch();
+        ensureSearchSpace();
         if (pdef_)
             takeObjective();
         else
@@ -351,6 +359,7 @@ namespace burstar
         targets_ = std::move(targets);
         inRegion_ = std::move(inRegion);
         // Made here rather than in setup() so that parameters changed between solves take effect.
+        ensureSearchSpace();
         generator_ = makeSuccessorGenerator();
         guideTime_ = 0.0;
         guideWaypoints_ = 0;
@@ -363,7 +372,7 @@ namespace burstar
             const auto started = std::chrono::steady_clock::now();
             const double limit = std::min(planningTime_, guideTimeLimit_);
             const auto stop = [&] { return ptc() || secondsSince(started) >= limit; };
-            GuideTree tree(si_, *map_, seed_, GuideTree::Options());
+            GuideTree tree(searchSi_, *searchMap_, seed_, GuideTree::Options());
             guide_ = tree.solve(startValues_, targets_.front(), stop);
             guideStatistics_ = tree.statistics();
             guideTime_ = secondsSince(started);
@@ -382,7 +391,7 @@ namespace burstar
 
     void ARAStarPlanner::buildSearch()
     {
-        graph_ = std::make_unique<JointLatticeGraph>(si_, *map_, *generator_);
+        graph_ = std::make_unique<JointLatticeGraph>(searchSi_, *searchMap_, *generator_);
         graph_->reset(startValues_.data(), targets_, graphOptions_, inRegion_);
         heuristic_.reset();
         if (!guide_.empty())
@@ -443,6 +452,8 @@ namespace burstar
             if (graph_->isTerminal(id))
                 continue;
             map_->fromVector(graph_->lattice().values(id), state);
+            if (collision_.piLimits)
+                si_->enforceBounds(state);  // a state the authors' +-pi admits, up to 1e-4 beyond the bounds
             path->append(state);
         }
         si_->freeState(state);
@@ -456,6 +467,8 @@ namespace burstar
         for (const auto &waypoint : guide_)
         {
             map_->fromVector(waypoint.data(), state);
+            if (collision_.piLimits)
+                si_->enforceBounds(state);  // found in the search's space, whose bounds may be +-pi
             path->append(state);
         }
         si_->freeState(state);
@@ -633,6 +646,19 @@ namespace burstar
         data.properties["search exhausted BOOLEAN"] = exhausted_ ? "1" : "0";
         data.properties["memory limit reached BOOLEAN"] = memoryLimitHit_ ? "1" : "0";
         data.properties["lattice optimal BOOLEAN"] = latticeOptimal() ? "1" : "0";
+    }
+
+    std::vector<std::vector<double>> ARAStarPlanner::expansionSequence() const
+    {
+        std::vector<std::vector<double>> states;
+        if (!search_ || !graph_)
+            return states;
+        for (const StateId id : search_->expansionSequence())
+        {
+            const double *v = graph_->lattice().values(id);
+            states.emplace_back(v, v + graph_->lattice().dimension());
+        }
+        return states;
     }
 
     std::vector<std::vector<double>> ARAStarPlanner::expandedStates() const

@@ -13,6 +13,8 @@ namespace burstar
 
     protected:
         std::unique_ptr<SuccessorGenerator> makeSuccessorGenerator() override;
-        void applyPreset(bool paper) override { setGoalConnectionFirst(paper); }
+        /// The authors' fixed-primitive planner tries the goal connection first, and checks its moves against the
+        /// URDF's limits (their bur planner against +-pi).
+        void applyPreset(const std::string &preset) override;
     };
 }  // namespace burstar

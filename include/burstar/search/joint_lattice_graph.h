@@ -40,6 +40,11 @@ namespace burstar
             /// planner after them; the order only decides ties.
             bool goalConnectionFirst{false};
             EdgeCost edgeCost{EdgeCost::Euclidean};
+            /// AnchoredGrid: burstar's lattice. FirstState: the authors' (JointLattice::Identity::FirstState,
+            /// 1-degree key cells); edges are then checked from a state's values to where the move ends, a
+            /// move that ends exactly at a goal target reaches it, and a successful goal connection also makes
+            /// the goal's key cell, as SMPL does.
+            JointLattice::Identity lattice{JointLattice::Identity::AnchoredGrid};
             /// Lazy edges: fallback and fixed primitives, goal connections and guide rejoins not yet known are
             /// given unchecked (Successor::pending) and checked in edgeValid() when the search needs them.
             /// Certified spines need no check either way.
@@ -82,6 +87,11 @@ namespace burstar
     private:
         bool motionValid(const double *from, const double *to);
         bool primitiveValid(StateId from, StateId to, const Move &move);
+        bool keepsFirstState() const { return options_.lattice == JointLattice::Identity::FirstState; }
+        // Lazy edges assume states are their cells' values: the authors' lattice checks every edge at once.
+        bool lazy() const { return options_.lazyEdges && !keepsFirstState(); }
+        // The goal target a move ends exactly at, or kNoState (the authors' goal test on every successor).
+        StateId targetAt(const double *values) const;
         void connectToGoals(StateId state, std::vector<Successor> &out);
         void followGuide(StateId state, std::vector<Successor> &out);
         bool isGuide(StateId state) const { return state >= firstGuide_ && state - firstGuide_ < guideCount_; }
@@ -120,6 +130,7 @@ namespace burstar
         double *fromValues_{nullptr};  ///< from_'s and to_'s values when the space is a plain RealVectorStateSpace
         double *toValues_{nullptr};
         std::vector<double> prefixEnd_;
+        std::vector<double> moveEnd_;  ///< where the move being looked at ends (JointLattice::target())
         /// Lazy edges: per state, 0 or 1 + the offset in prefixes_ of its single-cell moves' certified prefixes
         /// (+j0, -j0, +j1, ...; NaN where none is kept), which pending edges out of it refer to. A kept prefix is
         /// never changed, so a pending edge is checked as the move that made it.
