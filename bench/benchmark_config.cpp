@@ -252,11 +252,13 @@ namespace burstar::bench
                     config.updateInterval = reader.positive(entry);
                 else if (entry.key == "simplify")
                     config.simplify = reader.boolean(entry);
+                else if (entry.key == "stop_at_first_solution")
+                    config.stopAtFirstSolution = reader.boolean(entry);
                 else if (entry.key == "output")
                     reader.fail(entry, "no output key: the directory is burstar bench --out DIR");
                 else
                     reader.fail(entry, "a known [benchmark] key: time_limit, mem_limit, run_count, "
-                                       "update_interval, simplify");
+                                       "update_interval, simplify, stop_at_first_solution");
             }
             else  // planner
             {

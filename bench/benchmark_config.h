@@ -46,6 +46,9 @@ namespace burstar::bench
         unsigned runCount{100};
         double updateInterval{0.05};  ///< seconds between progress samples
         bool simplify{true};
+        /// Give the problem a path-length objective that any solution satisfies, so that OMPL's optimizing
+        /// planners (RRTstar, BITstar, LazyPRM, ...) stop at their first solution as RRTConnect does.
+        bool stopAtFirstSolution{false};
 
         // [planner]
         std::vector<PlannerInstance> planners;

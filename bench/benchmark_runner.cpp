@@ -14,12 +14,14 @@
 #include <cstring>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include <boost/filesystem.hpp>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/config.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/tools/benchmark/MachineSpecs.h>
@@ -207,6 +209,14 @@ namespace burstar::bench
                                  std::to_string(problem_.robot->dof()));
 
         const ob::SpaceInformationPtr &si = problem_.setup->getSpaceInformation();
+        if (config_.stopAtFirstSolution)
+        {
+            // Path length, as every planner assumes without an objective; a threshold of infinity makes any
+            // solution good enough, and the optimizing planners end their solve() on it.
+            auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+            objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+            problem_.setup->setOptimizationObjective(objective);
+        }
         std::map<std::string, int> lineOfName;
         for (const PlannerInstance &instance : config_.planners)
         {

@@ -361,6 +361,43 @@ def plot_progress(name, series, plot_dir):
     return file
 
 
+def head_to_head(names, checks):
+    """One table over the scenarios: per planner the median time of solve(), the solved share and the median raw
+    path length, and BurARAstar's median time over RRTConnect's. `time` is OMPL's for every planner (the ARA*
+    planners' `first solution time` leaves out OMPL's overhead around solve(), so it is not used here); it is a
+    time to the first solution when every planner stops there (`stop_at_first_solution`, `repair_time = 0`).
+    Runs without a solution count with their time (the time limit), so failing cannot make a planner faster."""
+    planner_names = sorted({p for name in names for p in checks[name]},
+                           key=lambda p: ({"BurARAstar": 0, "RRTConnect": 1, "LatticeARAstar": 2}.get(p, 3), p))
+    if not ("BurARAstar" in planner_names and "RRTConnect" in planner_names):
+        return []
+    lines = ["## Head to head", "",
+             "Per scenario and planner: median `time` of solve() over all runs (a run without a solution counts "
+             "with its time, the limit), runs solved / runs, median raw path length (joint space, rad) of the "
+             "solved runs; last column BurARAstar's median time over RRTConnect's. With "
+             "`stop_at_first_solution` and `repair_time = 0` every planner stops at its first solution, so "
+             "these are first-solution times and first paths.", ""]
+    lines.append("| scenario | %s | BurARAstar / RRTConnect |" % " | ".join(planner_names))
+    lines.append("|---|%s---:|" % ("---:|" * len(planner_names)))
+    for name in names:
+        medians = {}
+        cells = []
+        for planner_name in planner_names:
+            planner_runs = checks[name].get(planner_name, [])
+            if not planner_runs:
+                cells.append("—")
+                continue
+            solved = [r for r in planner_runs if r["solved"]]
+            medians[planner_name] = median([r["time"] for r in planner_runs])
+            cells.append("%s ms, %d/%d, %s" % (fmt(medians[planner_name], "ms"), len(solved), len(planner_runs),
+                                               fmt(median([r["solution_length"] for r in solved]), "length")))
+        bur, rrt = medians.get("BurARAstar"), medians.get("RRTConnect")
+        ratio = "%.2f" % (bur / rrt) if bur is not None and rrt else "—"
+        lines.append("| %s | %s | %s |" % (name, " | ".join(cells), ratio))
+    lines.append("")
+    return lines
+
+
 # ----------------------------------------------------------------------------------------------------------
 # The report
 
@@ -454,6 +491,8 @@ def main(argv):
     if overview:
         write("![Fig. 3 overview](plots/%s)" % overview)
         write("")
+
+    lines += head_to_head(names, checks)
 
     for name in names:
         dof, rows = summaries[name]

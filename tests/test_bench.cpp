@@ -212,6 +212,49 @@ namespace
                   (std::vector<std::string>{"geometric_LatticeARAstar|0,1,2", "geometric_RRTConnect|0,1,2"}));
     }
 
+    TEST_F(BenchCliTest, StopAtFirstSolutionEndsTheOptimizingPlanners)
+    {
+        // Without the key RRTstar, BITstar and LazyPRM refine their paths until the time limit; with it the
+        // objective is met by any solution and they stop at their first, with a smaller graph than after the
+        // whole time limit (same seed: the same samples up to the first solution).
+        const std::string planners = "[planner]\nrrtstar =\nbitstar =\nlazyprm =\n";
+        const std::string limits = "[benchmark]\ntime_limit = 0.5\nrun_count = 1\nsimplify = false\n";
+        const auto named = [](const std::string &name) {
+            std::string text = problemSection();
+            const std::string from = "name = 2DoF_EASY";
+            return text.replace(text.find(from), from.size(), "name = " + name);
+        };
+        const fs::path refine = writeConfig("refine.cfg", named("refine") + limits + planners);
+        const fs::path first =
+            writeConfig("first.cfg", named("first") + limits + "stop_at_first_solution = true\n" + planners);
+        const fs::path out = dir_ / "out";
+        const Result result = cli("bench " + quoted(refine.string()) + " " + quoted(first.string()) +
+                                  " --seed 1 --no-report --out " + quoted(out.string()));
+        ASSERT_EQ(result.exitCode, 0) << result.output;
+        const std::vector<std::string> rows = query(
+            out / "results.db",
+            "SELECT p.name, e.name, r.solved, r.graph_states FROM runs r JOIN plannerConfigs p ON p.id = "
+            "r.plannerid JOIN experiments e ON e.id = r.experimentid ORDER BY p.name, e.name");
+        ASSERT_EQ(rows.size(), 6u) << result.output;
+        for (std::size_t i = 0; i < rows.size(); i += 2)
+        {
+            // Rows come in pairs per planner: the experiment "first" before "refine".
+            std::vector<std::string> firstRun, refineRun;
+            for (auto [row, fields] : {std::pair{rows[i], &firstRun}, std::pair{rows[i + 1], &refineRun}})
+            {
+                std::istringstream cells(row);
+                for (std::string cell; std::getline(cells, cell, '|');)
+                    fields->push_back(cell);
+                ASSERT_EQ(fields->size(), 4u) << row;
+            }
+            EXPECT_EQ(firstRun[1], "first") << rows[i];
+            EXPECT_EQ(refineRun[1], "refine") << rows[i + 1];
+            EXPECT_EQ(firstRun[2], "1") << rows[i];
+            EXPECT_EQ(refineRun[2], "1") << rows[i + 1];
+            EXPECT_LT(std::stol(firstRun[3]), std::stol(refineRun[3])) << rows[i] << " against " << rows[i + 1];
+        }
+    }
+
     TEST_F(BenchCliTest, BadConfigsNameTheKey)
     {
         struct Case
@@ -247,7 +290,8 @@ namespace
 
     TEST_F(BenchCliTest, CommittedStudiesLoad)
     {
-        // Every generated config of the paper's study, of the quick subset and of the beyond-the-paper study
+        // Every generated config of the paper's study, of the quick subset, of the beyond-the-paper study and
+        // of the head-to-head
         // loads, and its planners accept their parameters; --dry-run stops before the first run.
         const std::string benchmarks = quoted(std::string(BURSTAR_SOURCE_DIR) + "/configs/benchmarks");
         const Result paper = cli("bench " + benchmarks + "/paper/*.cfg --dry-run");
@@ -261,6 +305,10 @@ namespace
         ASSERT_EQ(beyond.exitCode, 0) << beyond.output;
         EXPECT_NE(beyond.output.find("8 experiments, 72 runs"), std::string::npos) << beyond.output;
         EXPECT_NE(beyond.output.find("Bur_joint_layers5"), std::string::npos) << beyond.output;
+        // The head-to-head of issue 15: 6 paper scenarios and 21 MotionBenchMaker problems, six planners each.
+        const Result compare = cli("bench " + benchmarks + "/compare/*.cfg --dry-run");
+        ASSERT_EQ(compare.exitCode, 0) << compare.output;
+        EXPECT_NE(compare.output.find("27 experiments, 990 runs"), std::string::npos) << compare.output;
     }
 
     TEST_F(BenchCliTest, UsageErrors)
