@@ -361,25 +361,36 @@ def plot_progress(name, series, plot_dir):
     return file
 
 
-def head_to_head(names, checks):
-    """One table over the scenarios: per planner the median time of solve(), the solved share and the median raw
-    path length, and BurARAstar's median time over RRTConnect's. `time` is OMPL's for every planner (the ARA*
-    planners' `first solution time` leaves out OMPL's overhead around solve(), so it is not used here); it is a
-    time to the first solution when every planner stops there (`stop_at_first_solution`, `repair_time = 0`).
-    Runs without a solution count with their time (the time limit), so failing cannot make a planner faster."""
+def head_to_head(names, checks, time_limit_of):
+    """One table over the scenarios: per planner the median time to a first solution, the solved share and the
+    median raw path length, and BurARAstar's median time over RRTConnect's. For the ARA* planners the time is
+    their `first solution time`; for the others OMPL's `time` of solve(), a first-solution time when they stop
+    there (`stop_at_first_solution`). OMPL's `time` of a planner with progress properties (the ARA* planners,
+    RRTstar, BITstar, LazyPRM; not RRTConnect) includes starting and joining OMPL's progress-sampling thread,
+    which under load costs milliseconds; the last column gives BurARAstar's ratio on OMPL's `time` too. Runs
+    without a solution count with the time limit, so failing cannot make a planner faster."""
     planner_names = sorted({p for name in names for p in checks[name]},
                            key=lambda p: ({"BurARAstar": 0, "RRTConnect": 1, "LatticeARAstar": 2}.get(p, 3), p))
     if not ("BurARAstar" in planner_names and "RRTConnect" in planner_names):
         return []
     lines = ["## Head to head", "",
-             "Per scenario and planner: median `time` of solve() over all runs (a run without a solution counts "
-             "with its time, the limit), runs solved / runs, median raw path length (joint space, rad) of the "
-             "solved runs; last column BurARAstar's median time over RRTConnect's. With "
-             "`stop_at_first_solution` and `repair_time = 0` every planner stops at its first solution, so "
-             "these are first-solution times and first paths.", ""]
-    lines.append("| scenario | %s | BurARAstar / RRTConnect |" % " | ".join(planner_names))
-    lines.append("|---|%s---:|" % ("---:|" * len(planner_names)))
+             "Per scenario and planner: median time to the first solution [ms] over all runs (a run without a "
+             "solution counts with the time limit; ARA* planners: their `first solution time`, others: OMPL's "
+             "`time`, which is that with `stop_at_first_solution`), runs solved / runs, median raw path length "
+             "(joint space, rad) of the solved runs. Last columns: BurARAstar's median over RRTConnect's, on "
+             "its `first solution time` and on OMPL's `time` (which for BurARAstar, not for RRTConnect, "
+             "includes OMPL's progress-sampling thread).", ""]
+    lines.append("| scenario | %s | Bur / RRTConnect | same, OMPL time |" % " | ".join(planner_names))
+    lines.append("|---|%s---:|---:|" % ("---:|" * len(planner_names)))
+
+    def first_time(run, limit):
+        if not run["solved"]:
+            return limit
+        value = run["first_solution_time"]
+        return run["time"] if value is None else value
+
     for name in names:
+        limit = time_limit_of(name)
         medians = {}
         cells = []
         for planner_name in planner_names:
@@ -388,12 +399,14 @@ def head_to_head(names, checks):
                 cells.append("—")
                 continue
             solved = [r for r in planner_runs if r["solved"]]
-            medians[planner_name] = median([r["time"] for r in planner_runs])
-            cells.append("%s ms, %d/%d, %s" % (fmt(medians[planner_name], "ms"), len(solved), len(planner_runs),
-                                               fmt(median([r["solution_length"] for r in solved]), "length")))
+            medians[planner_name] = median([first_time(r, limit) for r in planner_runs])
+            cells.append("%s, %d/%d, %s" % (fmt(medians[planner_name], "ms"), len(solved), len(planner_runs),
+                                            fmt(median([r["solution_length"] for r in solved]), "length")))
         bur, rrt = medians.get("BurARAstar"), medians.get("RRTConnect")
-        ratio = "%.2f" % (bur / rrt) if bur is not None and rrt else "—"
-        lines.append("| %s | %s | %s |" % (name, " | ".join(cells), ratio))
+        bur_time = median([r["time"] if r["solved"] else limit for r in checks[name].get("BurARAstar", [])])
+        ratio = "%.3g" % (bur / rrt) if bur is not None and rrt else "—"
+        time_ratio = "%.3g" % (bur_time / rrt) if bur_time is not None and rrt else "—"
+        lines.append("| %s | %s | %s | %s |" % (name, " | ".join(cells), ratio, time_ratio))
     lines.append("")
     return lines
 
@@ -492,7 +505,10 @@ def main(argv):
         write("![Fig. 3 overview](plots/%s)" % overview)
         write("")
 
-    lines += head_to_head(names, checks)
+    limits = defaultdict(float)
+    for e in experiments.values():
+        limits[e["name"]] = max(limits[e["name"]], float(e.get("timelimit") or 0.0))
+    lines += head_to_head(names, checks, lambda n: limits[n])
 
     for name in names:
         dof, rows = summaries[name]
