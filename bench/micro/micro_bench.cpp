@@ -18,8 +18,9 @@
 // one per link (the link's nearest shape-obstacle pair, found beforehand), on precomputed poses.
 //
 // BURSTAR_MICRO_ITERATIONS=N runs every benchmark for exactly N iterations, and each *Search for one search of
-// kSearchBudget expansions, instead of as long as timing needs: instruction counts under callgrind
-// (scripts/micro_counts.sh) then do not depend on the machine's speed.
+// BURSTAR_MICRO_SEARCH_BUDGET (default 5000) expansions, instead of as long as timing needs: instruction counts
+// under callgrind (scripts/micro_counts.sh) then do not depend on the machine's speed. BURSTAR_MICRO_LAZY_EDGES=1
+// makes the searches check edges lazily, as the planners do by default.
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -50,7 +51,30 @@ namespace burstar::micro
     namespace
     {
         constexpr double kInf = std::numeric_limits<double>::infinity();
-        constexpr std::uint64_t kSearchBudget = 5000;
+        constexpr std::uint64_t kDefaultSearchBudget = 5000;
+
+        // Expansions per *Search: BURSTAR_MICRO_SEARCH_BUDGET, else kDefaultSearchBudget. The first 5000 expansions
+        // check more edges than the rest of a search does (fewer are known from neighbours); profiles of the whole
+        // search's mix want a larger budget.
+        std::uint64_t searchBudget()
+        {
+            static const std::uint64_t budget = []
+            {
+                const char *text = std::getenv("BURSTAR_MICRO_SEARCH_BUDGET");
+                if (!text || !*text)
+                    return kDefaultSearchBudget;
+                char *end = nullptr;
+                const long long count = std::strtoll(text, &end, 10);
+                if (*end != '\0' || count <= 0)
+                {
+                    std::fprintf(stderr, "burstar_micro: BURSTAR_MICRO_SEARCH_BUDGET: expected a positive integer, "
+                                         "got '%s'\n", text);
+                    std::exit(2);
+                }
+                return static_cast<std::uint64_t>(count);
+            }();
+            return budget;
+        }
 
         const MicroScenario &scenario(std::size_t index) { return *scenarios()[index]; }
 
@@ -225,6 +249,10 @@ namespace burstar::micro
         {
             JointLatticeGraph::Options options;
             options.resolution = s.primitiveLength;
+            // BURSTAR_MICRO_LAZY_EDGES=1: edges checked when the search pops them, as the planners' default does
+            // (the paper preset checks them eagerly, as here by default).
+            const char *lazy = std::getenv("BURSTAR_MICRO_LAZY_EDGES");
+            options.lazyEdges = lazy && std::string(lazy) == "1";
             return options;
         }
 
@@ -332,7 +360,7 @@ namespace burstar::micro
             {
                 graph.reset(s.problem.start.data(), goals, options);
                 search.reset(searchOptions);
-                search.search([&] { return search.expansions() >= kSearchBudget; });
+                search.search([&] { return search.expansions() >= searchBudget(); });
                 expansions += search.expansions();
                 edgeChecks += graph.edgeChecks();
             }
