@@ -22,6 +22,37 @@ namespace burstar
         // Sweeps place spheres only; a robot with boxes or cylinders is checked state by state.
         canSweep_(body.robot().dof(), !fclOnly && body.spheresOnly() ? 1 : 0)
     {
+        const RobotModel &robot = body.robot();
+        const std::size_t dof = robot.dof();
+        const auto linkOf = [&](std::size_t e) { return static_cast<std::size_t>(body.link(e).link); };
+        unmovedPartners_.resize(body.linkCount() * dof);
+        for (std::size_t e = 0; e < body.linkCount(); ++e)
+            for (std::size_t joint = 0; joint < dof; ++joint)
+            {
+                Range &range = unmovedPartners_[e * dof + joint];
+                range.begin = static_cast<std::uint32_t>(partnerIndex_.size());
+                for (std::uint32_t i = self.partnersBegin(e); i < self.partnersEnd(e); ++i)
+                    if (!robot.moves(joint, linkOf(self.partner(i))))
+                        partnerIndex_.push_back(i);
+                range.end = static_cast<std::uint32_t>(partnerIndex_.size());
+            }
+        for (std::size_t joint = 0; joint < dof; ++joint)
+        {
+            unmovedLinkRange_.push_back({static_cast<std::uint32_t>(unmovedLinks_.size()), 0});
+            for (std::size_t e = 0; e < body.linkCount(); ++e)
+                if (!robot.moves(joint, linkOf(e)))
+                    unmovedLinks_.push_back(static_cast<std::uint32_t>(e));
+            unmovedLinkRange_.back().end = static_cast<std::uint32_t>(unmovedLinks_.size());
+            unmovedPairRange_.push_back({static_cast<std::uint32_t>(unmovedPairs_.size()), 0});
+            for (std::size_t p = 0; p < self.size(); ++p)
+            {
+                const bool movesA = robot.moves(joint, linkOf(static_cast<std::size_t>(self.pair(p).a)));
+                const bool movesB = robot.moves(joint, linkOf(static_cast<std::size_t>(self.pair(p).b)));
+                if (movesA == movesB)
+                    unmovedPairs_.push_back(static_cast<std::uint32_t>(p));
+            }
+            unmovedPairRange_.back().end = static_cast<std::uint32_t>(unmovedPairs_.size());
+        }
     }
 
     void JointSweep::resize(CollisionScratch &scratch) const
@@ -102,12 +133,10 @@ namespace burstar
 
         // Partners the joint does not move stand still at the sweep base: obstacles made of spheres.
         const RobotGeometry &base = scratch.sweep.base;
-        const RobotModel &robot = body.robot();
-        for (std::uint32_t p = selfPairs.partnersBegin(e); p < selfPairs.partnersEnd(e) && best > 0.0; ++p)
+        const Range &partners = unmovedPartners(e, *selfJoint);
+        for (std::uint32_t k = partners.begin; k < partners.end && best > 0.0; ++k)
         {
-            const std::uint32_t l = selfPairs.partner(p);
-            if (robot.moves(*selfJoint, static_cast<std::size_t>(body.link(l).link)))
-                continue;
+            const std::uint32_t l = selfPairs.partner(partnerIndex_[k]);
             best = selfPairs.sphereDistance(e, bound, clusterCentres, sphereCentres, l, base.boundCentres[l],
                                             base.clusterCentres.data(), base.sphereCentres.data(), best);
         }
@@ -150,10 +179,10 @@ namespace burstar
         if (!self)
             return result;
         // And the self partners the joint does not move: pair by pair, remembered for every joint's edges.
-        const RobotModel &robot = body_.robot();
-        for (std::uint32_t p = self_.partnersBegin(e); p < self_.partnersEnd(e) && result > 0.0; ++p)
-            if (!robot.moves(joint, static_cast<std::size_t>(body_.link(self_.partner(p)).link)))
-                result = std::min(result, basePairDistance(self_.partnerPair(p), std::min(result, cap), scratch));
+        const Range &partners = unmovedPartners(e, joint);
+        for (std::uint32_t k = partners.begin; k < partners.end && result > 0.0; ++k)
+            result = std::min(result,
+                              basePairDistance(self_.partnerPair(partnerIndex_[k]), std::min(result, cap), scratch));
         return result;
     }
 
@@ -197,20 +226,15 @@ namespace burstar
         char &unmoved = scratch.sweep.baseUnmovedState[joint];
         if (unmoved == 0)
         {
-            const RobotModel &robot = body_.robot();
             unmoved = 1;
-            for (std::size_t e = 0; e < body_.linkCount() && unmoved == 1; ++e)
-                if (!robot.moves(joint, static_cast<std::size_t>(body_.link(e).link)) &&
-                    baseDistance(e, joint, 2.0 * kSweepSlack, false, scratch) <= 0.0)
+            const Range &links = unmovedLinkRange_[joint];
+            for (std::uint32_t k = links.begin; k < links.end && unmoved == 1; ++k)
+                if (baseDistance(unmovedLinks_[k], joint, 2.0 * kSweepSlack, false, scratch) <= 0.0)
                     unmoved = 2;
-            for (std::size_t p = 0; p < self_.size() && self && unmoved == 1; ++p)
-            {
-                const auto linkOf = [&](std::int32_t e) { return static_cast<std::size_t>(body_.link(e).link); };
-                const bool movesA = robot.moves(joint, linkOf(self_.pair(p).a));
-                const bool movesB = robot.moves(joint, linkOf(self_.pair(p).b));
-                if (movesA == movesB && basePairDistance(p, 2.0 * kSweepSlack, scratch) <= 0.0)
+            const Range &pairs = unmovedPairRange_[joint];
+            for (std::uint32_t k = pairs.begin; k < pairs.end && self && unmoved == 1; ++k)
+                if (basePairDistance(unmovedPairs_[k], 2.0 * kSweepSlack, scratch) <= 0.0)
                     unmoved = 2;
-            }
         }
         return unmoved == 2;
     }
@@ -233,10 +257,11 @@ namespace burstar
         const Eigen::Vector3d direction = base.chain.poses[jointLink].linear() * moving.axis;
         const bool translate = moving.type == JointType::Prismatic;
         const double baseValue = base.chain.jointValues[joint];
-        auto offsetOf = [&](double value)
+        const bool wraps = moving.wraps();
+        auto offsetOf = [baseValue, wraps](double value)
         {
             const double offset = value - baseValue;
-            return moving.wraps() ? std::remainder(offset, kTwoPi) : offset;
+            return wraps ? std::remainder(offset, kTwoPi) : offset;
         };
         std::vector<double> &offsets = sweep.offsets;
         offsets.resize(count);

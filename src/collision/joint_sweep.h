@@ -44,10 +44,26 @@ namespace burstar
         double baseDistance(std::size_t e, std::size_t joint, double cap, bool self, CollisionScratch &scratch) const;
         double basePairDistance(std::size_t pair, double cap, CollisionScratch &scratch) const;
 
+        // Per joint, what it leaves in place, in the order the loops visit it (so that every sum and minimum is
+        // taken as before): the self partners of each link (partner index i of SelfPairs), the links and the
+        // self pairs. Tables instead of RobotModel::moves tests in the per-sample loops.
+        struct Range
+        {
+            std::uint32_t begin, end;
+        };
+        const Range &unmovedPartners(std::size_t e, std::size_t joint) const
+        {
+            return unmovedPartners_[e * body_.robot().dof() + joint];
+        }
+
         const RobotBody &body_;
         const ObstacleSet &obstacles_;
         const WorldPairs &world_;
         const SelfPairs &self_;
-        std::vector<char> canSweep_;  // per joint
+        std::vector<char> canSweep_;              // per joint
+        std::vector<std::uint32_t> partnerIndex_; // partner indices i, grouped by (link, joint)
+        std::vector<Range> unmovedPartners_;      // per (link, joint): into partnerIndex_
+        std::vector<std::uint32_t> unmovedLinks_, unmovedPairs_;  // grouped by joint
+        std::vector<Range> unmovedLinkRange_, unmovedPairRange_;  // per joint
     };
 }  // namespace burstar

@@ -20,6 +20,7 @@ namespace burstar
         struct MotionScratch
         {
             std::vector<int> order;                  ///< bisection order of the states 1 .. segments - 1
+            std::vector<double> fractions;           ///< order[k] / segments, as interpolate() is given it
             int orderSegments{0};                    ///< the segment count order was made for
             std::vector<std::pair<int, int>> queue;  ///< the ranges still to split, first to last
             std::vector<double> values;              ///< the moving joint's value at each state of order
@@ -33,9 +34,10 @@ namespace burstar
 
         // DiscreteMotionValidator's order: the middle state, then the middles of the two halves, and so on,
         // breadth first.
-        const std::vector<int> &bisectionOrder(int segments)
+        // The fractions are computed once per segment count, with the very division interpolate() would be given,
+        // so that the states are bit for bit DiscreteMotionValidator's.
+        const std::vector<int> &bisectionOrder(MotionScratch &scratch, int segments)
         {
-            MotionScratch &scratch = motionScratch();
             if (scratch.orderSegments == segments)
                 return scratch.order;
             scratch.order.clear();
@@ -51,6 +53,9 @@ namespace burstar
                 if (last > mid)
                     scratch.queue.emplace_back(mid + 1, last);
             }
+            scratch.fractions.resize(scratch.order.size());
+            for (std::size_t k = 0; k < scratch.order.size(); ++k)
+                scratch.fractions[k] = static_cast<double>(scratch.order[k]) / static_cast<double>(segments);
             scratch.orderSegments = segments;
             return scratch.order;
         }
@@ -169,19 +174,21 @@ namespace burstar
         // (RealVectorStateSpace::interpolate leaves equal values exactly as they are), and s2 passed the bounds
         // check in every other dimension.
         const int segments = static_cast<int>(space_->validSegmentCount(s1, s2));
+        MotionScratch &scratch = motionScratch();
         static const std::vector<int> noStates;
-        const std::vector<int> &order = segments >= 2 ? bisectionOrder(segments) : noStates;
+        const std::vector<int> &order = segments >= 2 ? bisectionOrder(scratch, segments) : noStates;
+        const double *fractions = scratch.fractions.data();
         const auto &bounds = space_->as<ob::RealVectorStateSpace>()->getBounds();
         const double low = bounds.low[joint], high = bounds.high[joint];
         constexpr double epsilon = std::numeric_limits<double>::epsilon();
-        std::vector<double> &values = motionScratch().values;
+        std::vector<double> &values = scratch.values;
         values.resize(order.size() + 1);
         values[0] = to[joint];
         std::size_t outOfBounds = values.size();
+        const double start = from[joint], span = to[joint] - from[joint];
         for (std::size_t k = 0; k < order.size(); ++k)
         {
-            const double t = static_cast<double>(order[k]) / static_cast<double>(segments);
-            const double value = from[joint] + (to[joint] - from[joint]) * t;
+            const double value = start + span * fractions[k];
             values[k + 1] = value;
             if (outOfBounds == values.size() && (value - epsilon > high || value + epsilon < low))
                 outOfBounds = k + 1;
