@@ -26,6 +26,11 @@ if(BURSTAR_BUILD_BENCH)
   target_link_libraries(burstar_lazy_edges PRIVATE burstar)
   target_compile_options(burstar_lazy_edges PRIVATE -Wall -Wextra)
   target_compile_definitions(burstar_lazy_edges PRIVATE BURSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Scenes of many objects: box_panda 0001 with far boxes (docs/results.md, issue 15 item 5).
+  add_executable(burstar_far_boxes ${CMAKE_CURRENT_SOURCE_DIR}/far_boxes.cpp)
+  target_link_libraries(burstar_far_boxes PRIVATE burstar)
+  target_compile_options(burstar_far_boxes PRIVATE -Wall -Wextra)
+  target_compile_definitions(burstar_far_boxes PRIVATE BURSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Issue 13's table: repeated solve() calls and cost thresholds (docs/results.md, "The anytime contract").
   add_executable(burstar_anytime_contract ${CMAKE_CURRENT_SOURCE_DIR}/anytime_contract.cpp)
   target_link_libraries(burstar_anytime_contract PRIVATE burstar)

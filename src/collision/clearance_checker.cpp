@@ -101,6 +101,7 @@ namespace burstar
                                   std::to_string(robot_->dof()) + " chain joints");
         CollisionWorld::Options worldOptions;
         worldOptions.fclOnly = options_.fclOnly;
+        worldOptions.broadphase = options_.broadphase;
         world_ = std::make_unique<const CollisionWorld>(robot_, scene, worldOptions);
 
         if (!world_->hasGjkPairs())

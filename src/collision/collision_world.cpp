@@ -43,7 +43,7 @@ namespace burstar
     {
         Parts(std::shared_ptr<const RobotModel> robot, const Scene &scene, const Options &options)
           : body(std::move(robot)), obstacles(scene),
-            world(body, obstacles, scene, options.fclOnly, options.gjkTolerance),
+            world(body, obstacles, scene, options.fclOnly, options.gjkTolerance, options.broadphase),
             self(body, scene, options.fclOnly, options.gjkTolerance), halfSpaces(body, obstacles, world),
             sweep(body, obstacles, world, self, options.fclOnly)
         {

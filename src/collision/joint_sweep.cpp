@@ -95,7 +95,9 @@ namespace burstar
         };
         // The obstacle the clearance queries found nearest to this link first: the bound it gives prunes most
         // others.
-        if (world && obstacles.visitKernels(worldPairs.obstaclesOf(e), scratch.nearestObstacle[e], visit))
+        const auto linkReach = [&] { return best + entry.boundRadius; };
+        if (world && obstacles.visitKernelsNear(worldPairs.obstaclesOf(e), scratch.nearestObstacle[e], bound,
+                                                linkReach, visit))
             return 0.0;
         if (!selfJoint)
             return best;

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -12,6 +13,7 @@
 #include "burstar/scene/scene.h"
 #include "distance_kernels.h"
 #include "fcl_pairs.h"
+#include "obstacle_tree.h"
 
 // For the visitor lambdas of the per-sphere loops: inlined, a closed-form kernel costs a few instructions per
 // (sphere, obstacle); GCC's heuristics alone leave some of them out of line once a caller grows.
@@ -56,11 +58,12 @@ namespace burstar
             Eigen::Isometry3d pose;
         };
         /// Some of the obstacles: by kind (indices into the kind's array) for the kernels, and all of them
-        /// (obstacle indices, in order) for FCL.
+        /// (obstacle indices, in order) for FCL; with a broadphase over their bounds when there are many.
         struct Selection
         {
             std::vector<std::int32_t> boxes, spheres, cylinders;
             std::vector<std::int32_t> all;
+            std::shared_ptr<const ObstacleTree> tree;  // null: the queries loop over all of them
         };
 
         explicit ObstacleSet(const Scene &scene);
@@ -68,6 +71,10 @@ namespace burstar
         std::size_t size() const { return entries_.size(); }
         const Entry &entry(std::int32_t o) const { return entries_[static_cast<std::size_t>(o)]; }
         void select(std::int32_t o, Selection &selection) const;
+        /// Builds selection's broadphase over the bounds of its obstacles.
+        void buildTree(Selection &selection) const;
+        /// An axis-aligned box around obstacle o (unbounded for a kind with no known bounds).
+        const Eigen::AlignedBox3d &bounds(std::int32_t o) const { return bounds_[static_cast<std::size_t>(o)]; }
 
         /// The distance between the ball and obstacle o, or less: a lower bound (closed form; exact for a
         /// sphere, a box or a cylinder, 0 or below where they meet).
@@ -132,11 +139,84 @@ namespace burstar
             return false;
         }
 
+        /// visitKernels for a query that is settled by obstacles nearer to point than reach(): with the
+        /// selection's broadphase, only obstacles whose bounds come that near are visited (guess first, then
+        /// the nearest bounds first), reach() asked again before each. Without one, visitKernels. visit must
+        /// reject an obstacle whose squared distance from point is reach()^2 or more, so that both agree.
+        template <class Reach, class Visit>
+        bool visitKernelsNear(const Selection &selection, std::int32_t guess, const Eigen::Vector3d &point,
+                              Reach &&reach, Visit &&visit) const
+        {
+            if (!selection.tree)
+                return visitKernels(selection, guess, visit);
+            if (guess >= 0 && visitKernel(guess, visit))
+                return true;
+            return selection.tree->visit(point, guess, reach,
+                                         [&](std::int32_t o) BURSTAR_ALWAYS_INLINE { return visitKernel(o, visit); });
+        }
+
+        /// Calls visit(o) for each obstacle of the selection that may be nearer to point than reach() (all of
+        /// them without a broadphase) until a call returns true. True when a call did.
+        template <class Reach, class Visit>
+        bool visitNear(const Selection &selection, const Eigen::Vector3d &point, Reach &&reach, Visit &&visit) const
+        {
+            if (selection.tree)
+                return selection.tree->visit(point, -1, reach, visit);
+            for (const std::int32_t o : selection.all)
+                if (visit(o))
+                    return true;
+            return false;
+        }
+
     private:
+        // visitKernels' visit for obstacle o alone; false for a kind without a closed form.
+        template <class Visit>
+        bool visitKernel(std::int32_t o, Visit &&visit) const
+        {
+            const Entry &obstacle = entry(o);
+            switch (obstacle.type)
+            {
+                case ShapeType::Box:
+                {
+                    const Box &box = boxes_[static_cast<std::size_t>(obstacle.index)];
+                    if (box.axisAligned)
+                        return visit(
+                            [&box](const Eigen::Vector3d &p)
+                            { return kernels::pointAlignedBoxSquaredDistance(p, box.centre, box.halfExtents); },
+                            o);
+                    return visit(
+                        [&box](const Eigen::Vector3d &p)
+                        { return kernels::pointBoxSquaredDistance(p, box.worldToLocal, box.centre, box.halfExtents); },
+                        o);
+                }
+                case ShapeType::Sphere:
+                {
+                    const Sphere &sphere = spheres_[static_cast<std::size_t>(obstacle.index)];
+                    return visit([&sphere](const Eigen::Vector3d &p)
+                                 { return kernels::pointSphereSquaredDistance(p, sphere.centre, sphere.radius); },
+                                 o);
+                }
+                case ShapeType::Cylinder:
+                {
+                    const Cylinder &cylinder = cylinders_[static_cast<std::size_t>(obstacle.index)];
+                    return visit(
+                        [&cylinder](const Eigen::Vector3d &p)
+                        {
+                            return kernels::pointCylinderSquaredDistance(p, cylinder.worldToLocal, cylinder.centre,
+                                                                         cylinder.radius, cylinder.halfLength);
+                        },
+                        o);
+                }
+                default:
+                    return false;
+            }
+        }
+
         std::vector<Box> boxes_;
         std::vector<Sphere> spheres_;
         std::vector<Cylinder> cylinders_;
         std::vector<Entry> entries_;
+        std::vector<Eigen::AlignedBox3d> bounds_;  // per obstacle
     };
 
     inline double ObstacleSet::ballDistance(const Eigen::Vector3d &centre, double radius, std::int32_t o) const

@@ -20,7 +20,7 @@ namespace burstar
     };
 
     WorldPairs::WorldPairs(const RobotBody &body, const ObstacleSet &obstacles, const Scene &scene, bool fclOnly,
-                           double gjkTolerance)
+                           double gjkTolerance, bool broadphase)
       : body_(body), obstacles_(obstacles), selections_(body.linkCount()), fclOnly_(fclOnly),
         gjkTolerance_(gjkTolerance)
     {
@@ -39,6 +39,20 @@ namespace burstar
                 if (obstacles.entry(o).type != ShapeType::Sphere)
                     gjkPairCount_ += entry.solidCount;
             }
+        }
+        if (!broadphase || fclOnly)
+            return;
+        // Links the ACM treats alike (most of them) share one tree.
+        for (std::size_t e = 0; e < selections_.size(); ++e)
+        {
+            ObstacleSet::Selection &selection = selections_[e];
+            if (selection.all.size() < kBroadphaseMinimum)
+                continue;
+            for (std::size_t other = 0; other < e && !selection.tree; ++other)
+                if (selections_[other].tree && selections_[other].all == selection.all)
+                    selection.tree = selections_[other].tree;
+            if (!selection.tree)
+                obstacles.buildTree(selection);
         }
     }
 
@@ -96,16 +110,19 @@ namespace burstar
         };
         // Last time's nearest obstacle first: it usually is the nearest again, and the bound then prunes most
         // other obstacles.
-        if (sphereCount > 0 && obstacles.visitKernels(selections_[e], scratch.nearestObstacle[e], visit))
+        const auto linkReach = [&] { return std::min(best, cap) + boundRadius; };
+        if (sphereCount > 0 &&
+            obstacles.visitKernelsNear(selections_[e], scratch.nearestObstacle[e], boundCentre, linkReach, visit))
             return true;
 
         for (std::uint32_t k = sphereCount; k < sphereCount + entry.solidCount; ++k)
         {
             const RobotBody::Part solid = body.part(geometry, e, k);
-            for (std::int32_t o : selections_[e].all)
+            const auto solidReach = [&] { return std::min(best, cap) + solid.boundRadius; };
+            const auto visitSolid = [&](std::int32_t o)
             {
                 if (obstacles.ballDistance(solid.pose.translation(), solid.boundRadius, o) >= std::min(best, cap))
-                    continue;
+                    return false;
                 const ObstacleSet::Entry &obstacle = obstacles.entry(o);
                 Eigen::Vector3d onRobot, onWorld;
                 const double distance = fclDistance(*solid.geometry, solid.pose, *obstacle.geometry, obstacle.pose,
@@ -117,7 +134,10 @@ namespace burstar
                     if (best <= 0.0 || best < stopBelow)
                         return true;
                 }
-            }
+                return false;
+            };
+            if (obstacles.visitNear(selections_[e], solid.pose.translation(), solidReach, visitSolid))
+                return true;
         }
         return false;
     }
@@ -274,22 +294,28 @@ namespace burstar
             }
             return false;
         };
-        if (entry.sphereCount > 0 && obstacles.visitKernels(selections_[e], scratch.nearestObstacle[e], touches))
+        // The broadphase culls bounds at the radius or beyond where the visitor rejects only what is strictly
+        // beyond: the same, since the tree's bounds are widened past rounding.
+        const auto linkReach = [&] { return entry.boundRadius; };
+        if (entry.sphereCount > 0 &&
+            obstacles.visitKernelsNear(selections_[e], scratch.nearestObstacle[e], boundCentre, linkReach, touches))
             return true;
         for (std::uint32_t k = entry.sphereCount; k < entry.partCount(); ++k)
         {
             const RobotBody::Part solid = body.part(geometry, e, k);
-            for (std::int32_t o : selections_[e].all)
+            const auto solidReach = [&] { return solid.boundRadius; };
+            const auto touchesSolid = [&](std::int32_t o)
             {
                 if (obstacles.ballDistance(solid.pose.translation(), solid.boundRadius, o) > 0.0)
-                    continue;
+                    return false;
                 const ObstacleSet::Entry &obstacle = obstacles.entry(o);
-                if (fclContact(*solid.geometry, solid.pose, *obstacle.geometry, obstacle.pose))
-                {
-                    scratch.nearestObstacle[e] = o;
-                    return true;
-                }
-            }
+                if (!fclContact(*solid.geometry, solid.pose, *obstacle.geometry, obstacle.pose))
+                    return false;
+                scratch.nearestObstacle[e] = o;
+                return true;
+            };
+            if (obstacles.visitNear(selections_[e], solid.pose.translation(), solidReach, touchesSolid))
+                return true;
         }
         return false;
     }

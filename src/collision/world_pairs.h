@@ -12,17 +12,22 @@
 
 namespace burstar
 {
-    /// Per geometric link, the obstacles the scene's allowed collision matrix leaves it (all of them, today: a
-    /// broadphase over the obstacles would narrow this selection). Robot spheres against obstacle spheres, boxes
+    /// Per geometric link, the obstacles the scene's allowed collision matrix leaves it, with a broadphase over
+    /// their bounds (ObstacleTree) once they are many: queries then visit only the obstacles whose bounds come
+    /// within their reach, nearest first. Robot spheres against obstacle spheres, boxes
     /// and cylinders use the closed-form kernels, with the link's and its clusters' bounding spheres pruning
     /// whole groups; every pair with a robot box or cylinder goes through FCL, pruned by bounding spheres.
     /// Queries read the geometry the caller placed (CollisionWorld::prepare) and write only the scratch's hints.
     class WorldPairs
     {
     public:
-        /// fclOnly: every pair through FCL, without pruning (the slow reference); gjkTolerance: libccd's.
+        /// Below this many obstacles a link's queries loop over all of them: a tree would cost more than it culls.
+        static constexpr std::size_t kBroadphaseMinimum = 32;
+
+        /// fclOnly: every pair through FCL, without pruning (the slow reference); gjkTolerance: libccd's;
+        /// broadphase: cull obstacles by their bounds (no effect with fclOnly).
         WorldPairs(const RobotBody &body, const ObstacleSet &obstacles, const Scene &scene, bool fclOnly,
-                   double gjkTolerance);
+                   double gjkTolerance, bool broadphase = true);
 
         /// The obstacles geometric link e is checked against.
         const ObstacleSet::Selection &obstaclesOf(std::size_t e) const { return selections_[e]; }

@@ -29,6 +29,8 @@ namespace burstar
             /// Compute every pair through FCL without pruning: the slow reference the fast path is tested
             /// against.
             bool fclOnly{false};
+            /// CollisionWorld::Options::broadphase.
+            bool broadphase{true};
         };
 
         /// The state space of si must map to the robot's joints in chain order (see makeJointStateSpace).

@@ -36,6 +36,9 @@ namespace burstar
             bool fclOnly{false};
             /// libccd's distance tolerance for GJK pairs.
             double gjkTolerance{1e-8};
+            /// Cull obstacles by their bounds (a tree per link, for scenes of many obstacles); off, every query
+            /// visits every obstacle. The answers are the same either way.
+            bool broadphase{true};
         };
 
         /// What worldDistance() should compute and where to put the per-link profile.
