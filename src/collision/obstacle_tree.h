@@ -90,7 +90,7 @@ namespace burstar
         static constexpr std::uint32_t kLeafSize = 4;
         // A grid of at most this many cells a side; queries that would read more cells walk the tree instead,
         // and obstacles that would fill more cells are visited by every grid query.
-        static constexpr std::size_t kGridSide = 32;
+        static constexpr std::size_t kGridSide = 64;
         static constexpr std::size_t kMaxCellsPerQuery = 512;
         static constexpr std::size_t kMaxCellsPerObstacle = 4096;
         using CellIndex = std::array<std::int32_t, 3>;
