@@ -26,7 +26,8 @@ namespace burstar
                 {
                     // The disc of each end face spans radius * sqrt(1 - a_i^2) along axis i.
                     const Eigen::Vector3d axis = turn.col(2);
-                    const Eigen::Vector3d across = (Eigen::Vector3d::Ones() - axis.cwiseAbs2()).cwiseMax(0.0).cwiseSqrt();
+                    const Eigen::Vector3d across =
+                        (Eigen::Vector3d::Ones() - axis.cwiseAbs2()).cwiseMax(0.0).cwiseSqrt();
                     extent = 0.5 * shape.size.y() * axis.cwiseAbs() + shape.size.x() * across;
                     break;
                 }

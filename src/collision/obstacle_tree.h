@@ -2,8 +2,8 @@
 
 // A broadphase over obstacle bounds, built once with the world, that hands a query the obstacles whose
 // axis-aligned box comes within a reach of a point: a uniform grid for short reaches (the cost of a contact check
-// is then the cells it covers and what they hold), a static tree of boxes for long ones, nearest boxes first. It knows obstacles only by
-// index and box, so any obstacle kind with a bounding box takes part.
+// is then the cells it covers and what they hold), a static tree of boxes for long ones, nearest boxes first. It
+// knows obstacles only by index and box, so any obstacle kind with a bounding box takes part.
 
 #include <array>
 #include <cmath>
