@@ -210,11 +210,6 @@ namespace
              plus(plan("bad.urdf"), {"--package-path", "nowhere"}), 1,
              {"bad.urdf", "link 'link1' collision mesh 'package://arm_meshes/link1.stl'", "package 'arm_meshes'",
               "nowhere"}},
-            {"URDF: mesh collision geometry (the checker cannot measure meshes yet)",
-             robotWithMesh("<mesh filename=\"package://arm_meshes/link1.stl\"/>", "arm_meshes/link1.stl",
-                           tetrahedronStl),
-             plus(plan("bad.urdf"), {"--package-path", "."}), 1,
-             {"link 'link1' collision", "not supported by the collision checker yet", "burstar spherize"}},
             {"URDF: joint lower limit above upper",
              robotWith(joint1Limit, "<limit effort=\"30\" velocity=\"1.0\" lower=\"1\" upper=\"-1\" />\n"
                                     "    <parent link=\"base_link\"/>"),
@@ -297,9 +292,6 @@ namespace
              sceneWith("id: box1\n", replacedOnce(meshObject, "[0.1, 0, 0]", "[0.1, .nan, 0]") +
                                          "      mesh_poses: [{position: [0, 0, 0]}]\n"),
              plan(kRobot, "bad.yaml"), 1, {"bad.yaml", "collision_objects[0].meshes[0].vertices[1][1]", "finite"}},
-            {"scene: mesh object (the checker cannot measure meshes yet)",
-             sceneWith("id: box1\n", meshObject + "      mesh_poses: [{position: [0, 0, 0]}]\n"),
-             plan(kRobot, "bad.yaml"), 1, {"object 'box1' meshes", "not supported by the collision checker yet"}},
             {"scene: one pose for no primitive",
              sceneWith("primitives: \n        - type: box\n          " + boxDimensions + "\n", "primitives: []\n"),
              plan(kRobot, "bad.yaml"), 1, {"bad.yaml", "primitive_poses", "one pose per primitive"}},

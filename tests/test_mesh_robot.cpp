@@ -1,6 +1,6 @@
 // Meshes in robots and scenes: URDF <mesh> elements (every way of naming the file, scale, errors naming the URDF,
 // link and mesh), enclosing radii that bound every vertex, MoveIt scene meshes with their poses and errors, and the
-// collision checker's refusal of meshes until it can measure them.
+// collision checker taking both (the distances themselves: test_mesh_collision.cpp).
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -341,19 +341,20 @@ TEST(SceneMeshes, BadMeshesNameTheFileAndTheDottedField)
     expectInputError(sceneWith("[1, 2]"), {"bad.yaml", "world.collision_objects[0].meshes[0]", "a mesh"});
 }
 
-TEST_F(MeshRobot, TheCollisionCheckerRefusesMeshesUntilItCanMeasureThem)
+TEST_F(MeshRobot, TheCollisionCheckerMeasuresMeshRobotsAndMeshScenes)
 {
+    // What the checker refused until issue 17's phase 2: a mesh robot, and a scene with a mesh object.
     const auto meshArm = loadArm();
     auto si = std::make_shared<ompl::base::SpaceInformation>(makeJointStateSpace(*meshArm));
-    expectInputError([&] { ClearanceValidityChecker checker(si, meshArm, Scene{}); },
-                     {"robot 'mesh_arm'", "link 'base' collision", "not supported by the collision checker yet",
-                      "burstar spherize"});
-
-    const auto planar = loadRobot(kConfigs + "robots/planar_2dof/planar_2dof.urdf");
     const Scene meshScene = parseScene("name: walls\nworld:\n  collision_objects:\n    - id: wall\n      meshes: "
                                        "[{vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0]], triangles: [[0, 1, 2]]}]\n"
-                                       "      mesh_poses: [{position: [0, 0, 0]}]\n");
-    auto planarSi = std::make_shared<ompl::base::SpaceInformation>(makeJointStateSpace(*planar));
-    expectInputError([&] { ClearanceValidityChecker checker(planarSi, planar, meshScene); },
-                     {"scene 'walls'", "object 'wall' meshes", "not supported by the collision checker yet"});
+                                       "      mesh_poses: [{position: [2, 0, 0]}]\n");
+    ClearanceValidityChecker checker(si, meshArm, meshScene);
+    const std::vector<double> zero(meshArm->dof(), 0.0);
+    ClearanceReport report;
+    checker.computeClearance(zero.data(), report);
+    // The triangle lies in the plane z = 0 from x = 2: the arm (within about 0.8 m of the origin) is clear of it,
+    // by less than the 2 m to its corner.
+    EXPECT_GT(report.clearance, 0.5);
+    EXPECT_LT(report.clearance, 2.0);
 }

@@ -2,9 +2,6 @@
 
 #include <atomic>
 #include <cassert>
-#include <string>
-
-#include "burstar/error.h"
 
 #include "half_spaces.h"
 #include "joint_sweep.h"
@@ -18,24 +15,6 @@ namespace burstar
     namespace
     {
         std::atomic<std::uint64_t> nextWorldId{0};
-
-        /// Robots and scenes carry meshes before the distances to them exist (issue 17, phase 2): refused before
-        /// any part is built.
-        const Scene &refuseMeshes(const RobotModel &robot, const Scene &scene)
-        {
-            const std::string meshesNotYet = "mesh geometry is not supported by the collision checker yet (use "
-                                             "spheres, boxes or cylinders";
-            for (const Link &link : robot.links())
-                for (const Shape &shape : link.shapes)
-                    if (shape.type == ShapeType::Mesh)
-                        throw InputError("robot '" + robot.name() + "'", "link '" + link.name + "' collision",
-                                         meshesNotYet + ", or make spheres of the meshes with burstar spherize)");
-            for (const Obstacle &obstacle : scene.obstacles)
-                if (obstacle.shape.type == ShapeType::Mesh)
-                    throw InputError(scene.name.empty() ? "scene" : "scene '" + scene.name + "'",
-                                     "object '" + obstacle.id + "' meshes", meshesNotYet + ")");
-            return scene;
-        }
     }  // namespace
 
     // Built in this order, each part on those before it; they refer to each other, so they stay where they are.
@@ -66,7 +45,7 @@ namespace burstar
 
     CollisionWorld::CollisionWorld(std::shared_ptr<const RobotModel> robot, const Scene &scene, Options options)
       : robot_(robot), options_(options), id_(nextWorldId.fetch_add(1) + 1),
-        parts_(std::make_unique<const Parts>(std::move(robot), refuseMeshes(*robot_, scene), options))
+        parts_(std::make_unique<const Parts>(std::move(robot), scene, options))
     {
     }
 

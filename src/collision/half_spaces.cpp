@@ -70,13 +70,14 @@ namespace burstar
             const std::size_t count = against.size();
             Eigen::Vector4d *first = planes + first_[e];
             // The obstacle's point O nearest to c; the obstacle, convex, lies behind the plane through O normal
-            // to c - O (the projection property of convex sets). A centre on or inside the obstacle (a solid's
+            // to c - O (the projection property of convex sets). A mesh, convex or not, lies in its bounding box,
+            // whose plane serves (a lower bound still, only looser). A centre on or inside the obstacle (a solid's
             // bounding sphere may reach in) has no such plane. Inside, c - O is 0 or rounding noise (~1e-16 m);
             // beyond kPlaneMinimumDistance that noise tilts the normal by < 1e-10 rad, which moves the plane by
             // < 1e-9 m across an obstacle of 10 m, below the 1e-8 m taken off every bound.
             const auto plane = [&](const Eigen::Vector3d &c, std::int32_t o, double &distance) -> Eigen::Vector4d
             {
-                const Eigen::Vector3d onObstacle = obstacles.closestPoint(c, o);
+                const Eigen::Vector3d onObstacle = obstacles.convexHullClosestPoint(c, o);
                 const Eigen::Vector3d away = c - onObstacle;
                 distance = away.norm();
                 if (!(distance > kPlaneMinimumDistance) || !std::isfinite(distance))

@@ -9,7 +9,7 @@ namespace burstar
         for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
         {
             const Shape &shape = scene.obstacles[i].shape;
-            Entry entry{shape.type, 0, fclGeometry(shape), shape.pose};
+            Entry entry{shape.type, 0, fclGeometry(shape), shape.pose, shape.mesh};
             const Eigen::Matrix3d worldToLocal = shape.pose.rotation().transpose();
             const Eigen::Vector3d centre = shape.pose.translation();
             const auto index = static_cast<std::int32_t>(i);
@@ -27,6 +27,10 @@ namespace burstar
                 case ShapeType::Cylinder:
                     entry.index = static_cast<std::int32_t>(cylinders_.size());
                     cylinders_.push_back({worldToLocal, centre, shape.size.x(), 0.5 * shape.size.y(), index});
+                    break;
+                case ShapeType::Mesh:
+                    entry.index = static_cast<std::int32_t>(meshes_.size());
+                    meshes_.push_back({worldToLocal, centre, shape.mesh.get(), index});
                     break;
             }
             entries_.push_back(std::move(entry));
@@ -47,6 +51,9 @@ namespace burstar
                 break;
             case ShapeType::Cylinder:
                 selection.cylinders.push_back(obstacle.index);
+                break;
+            case ShapeType::Mesh:
+                selection.meshes.push_back(obstacle.index);
                 break;
         }
     }

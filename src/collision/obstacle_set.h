@@ -1,10 +1,13 @@
 #pragma once
 
 // The scene's obstacles laid out for the queries: per kind in flat arrays for the closed-form kernels, and as
-// FCL geometry for the pairs the kernels do not cover.
+// FCL geometry for the pairs the kernels do not cover. A mesh obstacle is a solid when it is closed: its point
+// distance (Mesh::distanceToSolid, 0 inside) serves the per-sphere kernels; robot solids meet it through FCL,
+// with the containment test of fcl_pairs.h.
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -48,18 +51,29 @@ namespace burstar
             double halfLength;
             std::int32_t obstacle;
         };
+        // A triangle mesh placed in the world; its own bounding-volume tree answers point distances.
+        struct MeshSolid
+        {
+            Eigen::Matrix3d worldToLocal;
+            Eigen::Vector3d origin;  // of the mesh frame, in the world
+            const Mesh *mesh;
+            std::int32_t obstacle;
+
+            Eigen::Vector3d local(const Eigen::Vector3d &p) const { return worldToLocal * (p - origin); }
+        };
         struct Entry
         {
             ShapeType type;
             std::int32_t index;  // into the array of its kind
             FclGeometry geometry;
             Eigen::Isometry3d pose;
+            std::shared_ptr<const Mesh> mesh;  // for a mesh obstacle only
         };
         /// Some of the obstacles: by kind (indices into the kind's array) for the kernels, and all of them
         /// (obstacle indices, in order) for FCL.
         struct Selection
         {
-            std::vector<std::int32_t> boxes, spheres, cylinders;
+            std::vector<std::int32_t> boxes, spheres, cylinders, meshes;
             std::vector<std::int32_t> all;
         };
 
@@ -70,10 +84,14 @@ namespace burstar
         void select(std::int32_t o, Selection &selection) const;
 
         /// The distance between the ball and obstacle o, or less: a lower bound (closed form; exact for a
-        /// sphere, a box or a cylinder, 0 or below where they meet).
+        /// sphere, a box, a cylinder or a mesh, 0 or below where they meet).
         double ballDistance(const Eigen::Vector3d &centre, double radius, std::int32_t o) const;
         /// The point of obstacle o nearest to point (point itself inside).
         Eigen::Vector3d closestPoint(const Eigen::Vector3d &point, std::int32_t o) const;
+        /// The point nearest to point of a convex set that holds obstacle o: the obstacle itself for the convex
+        /// kinds, the mesh's bounding box (in the mesh frame) for a mesh. The separating planes of HalfSpaces
+        /// need convexity.
+        Eigen::Vector3d convexHullClosestPoint(const Eigen::Vector3d &point, std::int32_t o) const;
 
         /// Calls visit(squaredDistance, o) for each obstacle of the selection, guess (an obstacle index, or -1)
         /// first, until a call returns true; squaredDistance(p) is the closed-form squared distance from point p
@@ -111,11 +129,23 @@ namespace burstar
                     },
                     cylinder.obstacle);
             };
+            auto visitMesh = [&](std::int32_t m) BURSTAR_ALWAYS_INLINE
+            {
+                const MeshSolid &solid = meshes_[static_cast<std::size_t>(m)];
+                return visit(
+                    [&solid](const Eigen::Vector3d &p)
+                    {
+                        const double distance = solid.mesh->distanceToSolid(solid.local(p));
+                        return distance * distance;
+                    },
+                    solid.obstacle);
+            };
             if (guess >= 0)
             {
                 const Entry &obstacle = entry(guess);
                 const bool done = obstacle.type == ShapeType::Box    ? visitBox(obstacle.index) :
                                   obstacle.type == ShapeType::Sphere ? visitSphere(obstacle.index) :
+                                  obstacle.type == ShapeType::Mesh   ? visitMesh(obstacle.index) :
                                                                        visitCylinder(obstacle.index);
                 if (done)
                     return true;
@@ -129,6 +159,9 @@ namespace burstar
             for (const std::int32_t c : selection.cylinders)
                 if (cylinders_[static_cast<std::size_t>(c)].obstacle != guess && visitCylinder(c))
                     return true;
+            for (const std::int32_t m : selection.meshes)
+                if (meshes_[static_cast<std::size_t>(m)].obstacle != guess && visitMesh(m))
+                    return true;
             return false;
         }
 
@@ -136,6 +169,7 @@ namespace burstar
         std::vector<Box> boxes_;
         std::vector<Sphere> spheres_;
         std::vector<Cylinder> cylinders_;
+        std::vector<MeshSolid> meshes_;
         std::vector<Entry> entries_;
     };
 
@@ -160,6 +194,11 @@ namespace burstar
                 return kernels::pointCylinderDistance(centre, cylinder.worldToLocal, cylinder.centre,
                                                       cylinder.radius, cylinder.halfLength) -
                        radius;
+            }
+            case ShapeType::Mesh:
+            {
+                const MeshSolid &solid = meshes_[static_cast<std::size_t>(obstacle.index)];
+                return solid.mesh->distanceToSolid(solid.local(centre)) - radius;
             }
         }
         return -std::numeric_limits<double>::infinity();
@@ -186,7 +225,26 @@ namespace burstar
                 return kernels::closestPointOnCylinder(point, cylinder.worldToLocal, cylinder.centre,
                                                        cylinder.radius, cylinder.halfLength);
             }
+            case ShapeType::Mesh:
+            {
+                const MeshSolid &solid = meshes_[static_cast<std::size_t>(obstacle.index)];
+                const Eigen::Vector3d local = solid.local(point);
+                if (solid.mesh->contains(local))
+                    return point;
+                return obstacle.pose * solid.mesh->closestSurfacePoint(local);
+            }
         }
         return point;
+    }
+
+    inline Eigen::Vector3d ObstacleSet::convexHullClosestPoint(const Eigen::Vector3d &point, std::int32_t o) const
+    {
+        const Entry &obstacle = entry(o);
+        if (obstacle.type != ShapeType::Mesh)
+            return closestPoint(point, o);
+        const MeshSolid &solid = meshes_[static_cast<std::size_t>(obstacle.index)];
+        const Eigen::AlignedBox3d &bounds = solid.mesh->bounds();
+        return kernels::closestPointOnBox(point, solid.worldToLocal, obstacle.pose * bounds.center(),
+                                          0.5 * bounds.sizes());
     }
 }  // namespace burstar

@@ -74,7 +74,7 @@ namespace burstar
                 if (shape.type == ShapeType::Sphere)
                     sphereBalls.push_back(balls.back());
                 else
-                    solids_.push_back({fclGeometry(shape), shape.pose, shape.boundingRadius()});
+                    solids_.push_back({fclGeometry(shape), shape.pose, shape.boundingRadius(), shape.mesh.get()});
             }
             const Ball linkBound = enclose(balls.data(), balls.size());
             entry.boundCentre = linkBound.centre;

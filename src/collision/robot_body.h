@@ -24,8 +24,8 @@ namespace burstar
 
     /// The links of a RobotModel that carry collision geometry ("geometric links", indexed e in link order),
     /// each with its spheres, grouped in clusters of neighbours under a bounding sphere, for the closed-form
-    /// kernels, and its boxes and cylinders ("solids") for FCL; a sphere around all of a link's geometry; and the
-    /// spheres the enclosing radii look at. Geometry kinds that only FCL handles (a mesh, say) are solids.
+    /// kernels, and its boxes, cylinders and meshes ("solids") for FCL; a sphere around all of a link's geometry;
+    /// and the spheres the enclosing radii look at.
     /// Immutable; the placement functions write only the RobotGeometry they are given.
     class RobotBody
     {
@@ -47,7 +47,8 @@ namespace burstar
         {
             FclGeometry geometry;
             Eigen::Isometry3d pose;  // in the link frame
-            double boundRadius;      // about pose.translation()
+            double boundRadius;      // about pose.translation(); for a mesh, its farthest vertex
+            const Mesh *mesh;        // a mesh's own (the robot model owns it), nullptr for a box or cylinder
         };
         struct GeometricLink
         {
@@ -68,6 +69,7 @@ namespace burstar
             const fcl::CollisionGeometryd *geometry;
             Eigen::Isometry3d pose;
             double boundRadius;  // about pose.translation()
+            const Mesh *mesh;    // nullptr unless a mesh (containment: fcl_pairs.h)
         };
 
         explicit RobotBody(std::shared_ptr<const RobotModel> robot);
@@ -84,7 +86,7 @@ namespace burstar
         std::int32_t geometricLink(std::size_t robotLink) const { return geometricLink_[robotLink]; }
         /// The first geometric link whose robot link is robotLink or later (linkCount() past the last).
         std::size_t firstFrom(std::size_t robotLink) const { return firstFrom_[robotLink]; }
-        /// True when no link carries a box or cylinder.
+        /// True when no link carries a box, a cylinder or a mesh.
         bool spheresOnly() const { return solids_.empty(); }
 
         /// Sizes geometry for this body. Grow only: several worlds may share one thread's scratch.
@@ -116,10 +118,10 @@ namespace burstar
                 const std::uint32_t i = link.firstSphere + k;
                 Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
                 at.translation() = geometry.sphereCentres[i];
-                return {sphereGeometry_[i].get(), at, spheres_[i].radius};
+                return {sphereGeometry_[i].get(), at, spheres_[i].radius, nullptr};
             }
             const Solid &solid = solids_[link.firstSolid + (k - link.sphereCount)];
-            return {solid.geometry.get(), pose(geometry, e) * solid.pose, solid.boundRadius};
+            return {solid.geometry.get(), pose(geometry, e) * solid.pose, solid.boundRadius, solid.mesh};
         }
 
         /// RobotModel::enclosingRadii at geometry's configuration, from the sphere centres placed there

@@ -100,7 +100,8 @@ namespace burstar
                     continue;
                 Eigen::Vector3d onA, onB;
                 const double distance =
-                    fclDistance(*partA.geometry, partA.pose, *partB.geometry, partB.pose, gjkTolerance_, onA, onB);
+                    solidDistance(*partA.geometry, partA.pose, partA.mesh, *partB.geometry, partB.pose, partB.mesh,
+                                  gjkTolerance_, onA, onB);
                 if (distance < best)
                 {
                     best = distance;
@@ -190,7 +191,7 @@ namespace burstar
                 if (!fclOnly_ && (partA.pose.translation() - partB.pose.translation()).norm() >
                                      partA.boundRadius + partB.boundRadius)
                     continue;
-                if (fclContact(*partA.geometry, partA.pose, *partB.geometry, partB.pose))
+                if (solidContact(*partA.geometry, partA.pose, partA.mesh, *partB.geometry, partB.pose, partB.mesh))
                     return true;
             }
         }

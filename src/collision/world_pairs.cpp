@@ -108,8 +108,9 @@ namespace burstar
                     continue;
                 const ObstacleSet::Entry &obstacle = obstacles.entry(o);
                 Eigen::Vector3d onRobot, onWorld;
-                const double distance = fclDistance(*solid.geometry, solid.pose, *obstacle.geometry, obstacle.pose,
-                                                    gjkTolerance_, onRobot, onWorld);
+                const double distance =
+                    solidDistance(*solid.geometry, solid.pose, solid.mesh, *obstacle.geometry, obstacle.pose,
+                                  obstacle.mesh.get(), gjkTolerance_, onRobot, onWorld);
                 if (distance < best)
                 {
                     best = distance;
@@ -133,8 +134,9 @@ namespace burstar
             {
                 const ObstacleSet::Entry &obstacle = obstacles_.entry(o);
                 Eigen::Vector3d onRobot, onWorld;
-                const double distance = fclDistance(*robotPart.geometry, robotPart.pose, *obstacle.geometry,
-                                                    obstacle.pose, gjkTolerance_, onRobot, onWorld);
+                const double distance =
+                    solidDistance(*robotPart.geometry, robotPart.pose, robotPart.mesh, *obstacle.geometry,
+                                  obstacle.pose, obstacle.mesh.get(), gjkTolerance_, onRobot, onWorld);
                 if (distance < best)
                 {
                     best = distance;
@@ -241,7 +243,8 @@ namespace burstar
                 for (std::int32_t o : selections_[e].all)
                 {
                     const ObstacleSet::Entry &obstacle = obstacles.entry(o);
-                    if (fclContact(*robotPart.geometry, robotPart.pose, *obstacle.geometry, obstacle.pose))
+                    if (solidContact(*robotPart.geometry, robotPart.pose, robotPart.mesh, *obstacle.geometry,
+                                     obstacle.pose, obstacle.mesh.get()))
                         return true;
                 }
             }
@@ -284,7 +287,8 @@ namespace burstar
                 if (obstacles.ballDistance(solid.pose.translation(), solid.boundRadius, o) > 0.0)
                     continue;
                 const ObstacleSet::Entry &obstacle = obstacles.entry(o);
-                if (fclContact(*solid.geometry, solid.pose, *obstacle.geometry, obstacle.pose))
+                if (solidContact(*solid.geometry, solid.pose, solid.mesh, *obstacle.geometry, obstacle.pose,
+                                 obstacle.mesh.get()))
                 {
                     scratch.nearestObstacle[e] = o;
                     return true;

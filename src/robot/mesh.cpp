@@ -147,6 +147,22 @@ namespace burstar
             closed_ = std::binary_search(edges.begin(), edges.end(), reverse);
         }
 
+        // Connected parts: union-find over the triangles' vertices.
+        std::vector<std::uint32_t> root(vertices_.size());
+        std::iota(root.begin(), root.end(), 0u);
+        const auto find = [&root](std::uint32_t v)
+        {
+            while (root[v] != v)
+                v = root[v] = root[root[v]];
+            return v;
+        };
+        for (const Triangle &triangle : triangles_)
+            for (int e = 1; e < 3; ++e)
+                root[find(triangle[e])] = find(triangle[0]);
+        for (std::uint32_t v = 0; v < vertices_.size(); ++v)
+            if (find(v) == v)
+                partVertices_.push_back(v);
+
         bounds_.setEmpty();
         for (const Eigen::Vector3d &vertex : vertices_)
         {
@@ -241,7 +257,13 @@ namespace burstar
 
     double Mesh::surfaceDistance(const Eigen::Vector3d &point) const
     {
+        return (closestSurfacePoint(point) - point).norm();
+    }
+
+    Eigen::Vector3d Mesh::closestSurfacePoint(const Eigen::Vector3d &point) const
+    {
         double best = std::numeric_limits<double>::infinity();  // squared
+        Eigen::Vector3d closest = point;
         std::uint32_t stack[kStackDepth];
         int top = 0;
         stack[top++] = 0;
@@ -257,7 +279,12 @@ namespace burstar
                     const Triangle &t = triangles_[order_[i]];
                     const Eigen::Vector3d nearest =
                         closestOnTriangle(point, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]]);
-                    best = std::min(best, (nearest - point).squaredNorm());
+                    const double squared = (nearest - point).squaredNorm();
+                    if (squared < best)
+                    {
+                        best = squared;
+                        closest = nearest;
+                    }
                 }
                 continue;
             }
@@ -268,7 +295,7 @@ namespace burstar
             stack[top++] = leftFirst ? right : left;
             stack[top++] = leftFirst ? left : right;
         }
-        return std::sqrt(best);
+        return closest;
     }
 
     int Mesh::crossings(const Eigen::Vector3d &point, const Eigen::Vector3d &direction) const

@@ -8,7 +8,8 @@
 
 namespace burstar
 {
-    /// The FCL primitive of a shape (sphere, box or cylinder; cylinders stay cylinders, not capsules), with its
-    /// local AABB computed. Poses stay with the caller.
+    /// The FCL geometry of a shape, with its local AABB computed: a primitive (cylinders stay cylinders, not
+    /// capsules) or, for a mesh, a BVHModel<OBBRSS> of its triangles. FCL sees a mesh as a surface only: whether
+    /// one shape lies inside a closed mesh is the caller's test (Mesh::contains). Poses stay with the caller.
     std::shared_ptr<fcl::CollisionGeometryd> fclGeometry(const Shape &shape);
 }  // namespace burstar

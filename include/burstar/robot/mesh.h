@@ -54,8 +54,15 @@ namespace burstar
         double farthestFromLine(const Eigen::Isometry3d &pose, const Eigen::Vector3d &a,
                                 const Eigen::Vector3d &u) const;
 
+        /// One vertex (an index into vertices()) of each connected part of the surface: a shape that meets no
+        /// surface of a closed mesh lies inside it when one of these points does (the containment tests of the
+        /// collision checker).
+        const std::vector<std::uint32_t> &partVertices() const { return partVertices_; }
+
         /// Distance from a point (mesh frame) to the nearest point of the surface.
         double surfaceDistance(const Eigen::Vector3d &point) const;
+        /// The nearest point of the surface to point (mesh frame).
+        Eigen::Vector3d closestSurfacePoint(const Eigen::Vector3d &point) const;
 
         /// For a closed mesh: whether the point (mesh frame) lies inside the solid it bounds (points on the
         /// surface may go either way). Always false for an open mesh, which bounds no solid.
@@ -88,5 +95,6 @@ namespace burstar
         bool closed_{false};
         std::vector<Node> nodes_;
         std::vector<std::uint32_t> order_;  ///< triangle indices, leaf by leaf
+        std::vector<std::uint32_t> partVertices_;
     };
 }  // namespace burstar
