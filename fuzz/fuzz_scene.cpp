@@ -1,7 +1,7 @@
 // MoveIt PlanningScene YAML (parseScene). A scene that loads has its meshes queried (inside test, distance, farthest
 // vertex from a line) and is handed to the clearance checker with the planar 2-DoF arm, and one state is measured
-// against it: the checker takes every shape and pose the file gave (it refuses meshes with an InputError until it
-// measures them). InputError is the expected answer to a bad file; anything else escaping, or any sanitizer report,
+// against it: the checker takes every shape and pose the file gave, meshes
+// included. InputError is the expected answer to a bad file; anything else escaping, or any sanitizer report,
 // is a bug.
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>

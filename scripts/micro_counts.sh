@@ -28,7 +28,8 @@ functions=(
   "enclosingRadii(benchmark::State&, unsigned long)" "idealNarrowphase(benchmark::State&, unsigned long)"
   "edgeCheck(benchmark::State&, unsigned long)" "graphReset(benchmark::State&, unsigned long)"
   "burMoves(benchmark::State&, unsigned long, int)" "halfSpaces(benchmark::State&, unsigned long)"
-  "expansionCold(benchmark::State&, unsigned long, bool)" "search(benchmark::State&, unsigned long, bool)")
+  "expansionCold(benchmark::State&, unsigned long, bool)" "search(benchmark::State&, unsigned long, bool)"
+  "meshClearance(benchmark::State&, int)" "meshStateCheck(benchmark::State&, int)")
 # A dump at the exit of each, and of the scenarios' loading before them. (Callgrind 3.19 honours only the first
 # of several --dump-before, --zero-before or --toggle-collect options, but every --dump-after.)
 dumps=("--dump-after=burstar::micro::scenarios()")

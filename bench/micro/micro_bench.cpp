@@ -14,6 +14,10 @@
 // five layers; HalfSpaces: the separating half-spaces of every (sphere, obstacle) pair that a generalized bur records
 // at its root (all tangent, the costliest setting).
 //
+// UR5_primitives / UR5_meshes / UR5_mesh_scene (micro_meshes.cpp): a UR5-sized arm of boxes and cylinders, the
+// same arm as meshes, and the primitive arm among the obstacles as meshes: Clearance and StateCheck on 500 random
+// states, what a mesh costs against its primitive twin.
+//
 // IdealNarrowphase is the floor a clearance query is compared with: only the FCL distance calls it cannot avoid,
 // one per link (the link's nearest shape-obstacle pair, found beforehand), on precomputed poses.
 //
@@ -41,6 +45,7 @@
 #include "burstar/search/bur_primitives.h"
 #include "burstar/search/joint_lattice_graph.h"
 #include "burstar/search/lattice.h"
+#include "micro_meshes.h"
 #include "micro_scenarios.h"
 
 namespace ob = ompl::base;
@@ -467,6 +472,7 @@ namespace burstar::micro
                 add("BurSearch", search, true)->Unit(benchmark::kMillisecond);
                 add("LatticeSearch", search, false)->Unit(benchmark::kMillisecond);
             }
+            registerMeshBenchmarks(iterations);
         }
     }  // namespace
 }  // namespace burstar::micro

@@ -94,9 +94,10 @@ namespace burstar
         std::size_t halfSpaceCount() const;
 
         /// At configuration q (placed in the caller's geometry, not in any scratch): for every slot, with c the
-        /// centre of the robot sphere (of a box's or cylinder's bounding sphere) and O the point of the obstacle
-        /// nearest to c, the plane through O with normal n = (c - O) / |c - O|. The obstacle is convex (a box,
-        /// sphere or cylinder), so it lies in {x : n.x <= n.O}. Stored as (n, n.O); a centre on or inside the
+        /// centre of the robot sphere (of a box's, cylinder's or mesh's bounding sphere) and O the point of the
+        /// obstacle nearest to c, the plane through O with normal n = (c - O) / |c - O|. The obstacle is convex (a
+        /// box, sphere or cylinder), so it lies in {x : n.x <= n.O}; for a mesh obstacle, convex or not, O is
+        /// taken on the mesh's bounding box (in the mesh frame), which holds it. Stored as (n, n.O); a centre on or inside the
         /// obstacle gives no plane, (0, +inf). Where a link's bounding sphere is farther than tightWithin from
         /// an obstacle, all of the link's slots for it share the plane taken at the bounding sphere's centre
         /// (valid for every part, looser, one closest point instead of one per part). linkBound (robot link
