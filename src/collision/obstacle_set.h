@@ -129,24 +129,13 @@ namespace burstar
                     },
                     cylinder.obstacle);
             };
-            auto visitMesh = [&](std::int32_t m) BURSTAR_ALWAYS_INLINE
-            {
-                const MeshSolid &solid = meshes_[static_cast<std::size_t>(m)];
-                return visit(
-                    [&solid](const Eigen::Vector3d &p)
-                    {
-                        const double distance = solid.mesh->distanceToSolid(solid.local(p));
-                        return distance * distance;
-                    },
-                    solid.obstacle);
-            };
             if (guess >= 0)
             {
                 const Entry &obstacle = entry(guess);
-                const bool done = obstacle.type == ShapeType::Box    ? visitBox(obstacle.index) :
-                                  obstacle.type == ShapeType::Sphere ? visitSphere(obstacle.index) :
-                                  obstacle.type == ShapeType::Mesh   ? visitMesh(obstacle.index) :
-                                                                       visitCylinder(obstacle.index);
+                const bool done = obstacle.type == ShapeType::Box      ? visitBox(obstacle.index) :
+                                  obstacle.type == ShapeType::Sphere   ? visitSphere(obstacle.index) :
+                                  obstacle.type == ShapeType::Cylinder ? visitCylinder(obstacle.index) :
+                                                                         false;  // a mesh: visitMeshes
                 if (done)
                     return true;
             }
@@ -159,6 +148,28 @@ namespace burstar
             for (const std::int32_t c : selection.cylinders)
                 if (cylinders_[static_cast<std::size_t>(c)].obstacle != guess && visitCylinder(c))
                     return true;
+            return !selection.meshes.empty() && visitMeshes(selection, guess, visit);
+        }
+
+        /// visitKernels' part for mesh obstacles, out of line: the loops of scenes without meshes stay as they
+        /// were (each inlined copy of a visitor grows its caller, and GCC then inlines less of the rest).
+        template <class Visit>
+        __attribute__((noinline)) bool visitMeshes(const Selection &selection, std::int32_t guess, Visit &visit) const
+        {
+            auto visitMesh = [&](std::int32_t m) BURSTAR_ALWAYS_INLINE
+            {
+                const MeshSolid &solid = meshes_[static_cast<std::size_t>(m)];
+                return visit(
+                    [&solid](const Eigen::Vector3d &p)
+                    {
+                        const double distance = solid.mesh->distanceToSolid(solid.local(p));
+                        return distance * distance;
+                    },
+                    solid.obstacle);
+            };
+            const bool guessIsMesh = guess >= 0 && entry(guess).type == ShapeType::Mesh;
+            if (guessIsMesh && visitMesh(entry(guess).index))
+                return true;
             for (const std::int32_t m : selection.meshes)
                 if (meshes_[static_cast<std::size_t>(m)].obstacle != guess && visitMesh(m))
                     return true;
