@@ -16,6 +16,7 @@
 #include "burstar/problem/planning_problem.h"
 #include "burstar/robot/urdf_loader.h"
 #include "burstar/scene/scene.h"
+#include "mesh_files.h"
 
 namespace ob = ompl::base;
 using namespace burstar;
@@ -252,4 +253,22 @@ TEST_F(BroadphaseTest, RobotSolidsThroughFclChangeNoAnswer)
     for (int i = 0; i < 1200; ++i)
         scene.obstacles.push_back({"ball" + std::to_string(i), Shape::sphere(radius(rng), randomPose(rng, 0.3, 3.0))});
     expectCullingChangesNothing(makeSolidArm(), scene, 200, 29);
+}
+
+TEST_F(BroadphaseTest, MeshObstaclesAmongManyObjectsChangeNoAnswer)
+{
+    // Mesh obstacles have no closed-form kernel: with a broadphase (a scene of many objects) their own trees must
+    // still answer every sphere query, as without one. Closed box meshes within reach, and 1,500 far primitives.
+    Scene scene;
+    addRandomObstacles(scene, 1500, 1.2, 2.5, 6);
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<double> where(-0.5, 0.5);
+    for (int i = 0; i < 6; ++i)
+    {
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.translation() = Eigen::Vector3d(where(rng), where(rng), 0.3 + 0.5 * (where(rng) + 0.5));
+        const auto mesh = std::make_shared<const Mesh>(burstar_test::boxMesh({0.15, 0.2, 0.1}).mesh());
+        scene.obstacles.push_back({"mesh" + std::to_string(i), Shape::triangleMesh(mesh, pose)});
+    }
+    expectCullingChangesNothing(loadPanda(), scene, 200, 19);
 }
