@@ -214,10 +214,11 @@ namespace
 
     TEST_F(BenchCliTest, StopAtFirstSolutionEndsTheOptimizingPlanners)
     {
-        // Without the key RRTstar, BITstar and LazyPRM refine their paths until the time limit; with it the
+        // Without the key RRTstar, BITstar and PRMstar refine their paths until the time limit; with it the
         // objective is met by any solution and they stop at their first, with a smaller graph than after the
-        // whole time limit (same seed: the same samples up to the first solution).
-        const std::string planners = "[planner]\nrrtstar =\nbitstar =\nlazyprm =\n";
+        // whole time limit (same seed: the same samples up to the first solution). Not LazyPRM here: OMPL 1.5.2's
+        // LazyPRM leaks states (LeakSanitizer finds them in the sanitizer build), which is OMPL's, not ours.
+        const std::string planners = "[planner]\nrrtstar =\nbitstar =\nprmstar =\n";
         const std::string limits = "[benchmark]\ntime_limit = 0.5\nrun_count = 1\nsimplify = false\n";
         const auto named = [](const std::string &name) {
             std::string text = problemSection();
