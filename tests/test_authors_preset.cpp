@@ -2,9 +2,7 @@
 // rejects values it does not know, the first-state lattice, and the paper's Table I-III counts with the preset.
 
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -17,6 +15,7 @@
 #include "burstar/planners/lattice_arastar.h"
 #include "burstar/search/lattice.h"
 #include "config_problems.h"
+#include "csv_rows.h"
 
 namespace ob = ompl::base;
 using namespace burstar;
@@ -73,19 +72,10 @@ namespace
     std::map<std::string, PaperRow> paperTables()
     {
         std::map<std::string, PaperRow> rows;
-        std::ifstream file(burstar_test::configsDir() + "benchmarks/paper/reference/paper_tables_2dof.csv");
-        std::string line;
-        std::getline(file, line);
-        while (std::getline(file, line))
-        {
-            std::stringstream fields(line);
-            std::vector<std::string> f;
-            std::string field;
-            while (std::getline(fields, field, ','))
-                f.push_back(field);
+        for (const auto &f :
+             burstar_test::csvRows(burstar_test::configsDir() + "benchmarks/paper/reference/paper_tables_2dof.csv"))
             if (f.size() == 8)
                 rows[f[0] + "/" + f[1] + "/" + f[2]] = {std::stoul(f[4]), std::stoul(f[6]), std::stod(f[7])};
-        }
         return rows;
     }
 }  // namespace
@@ -261,19 +251,10 @@ namespace
     std::map<std::string, unsigned long> authors7dof()
     {
         std::map<std::string, unsigned long> rows;
-        std::ifstream file(burstar_test::configsDir() + "benchmarks/paper/reference/authors_summary_7dof.csv");
-        std::string line;
-        std::getline(file, line);
-        while (std::getline(file, line))
-        {
-            std::stringstream fields(line);
-            std::vector<std::string> f;
-            std::string field;
-            while (std::getline(fields, field, ','))
-                f.push_back(field);
+        for (const auto &f :
+             burstar_test::csvRows(burstar_test::configsDir() + "benchmarks/paper/reference/authors_summary_7dof.csv"))
             if (f.size() >= 7 && f[4] != "0")
                 rows[f[0] + "/" + f[1] + "/" + f[2]] = std::stoul(f[6]);
-        }
         return rows;
     }
 

@@ -14,6 +14,7 @@
 #include "burstar/error.h"
 #include "burstar/robot/mesh.h"
 #include "burstar/robot/mesh_loader.h"
+#include "expect_input_error.h"
 #include "mesh_files.h"
 #include "temporary_directory.h"
 
@@ -36,21 +37,6 @@ namespace
     double boxDistance(const Eigen::Vector3d &p, const Eigen::Vector3d &h)
     {
         return (p.cwiseAbs() - h).cwiseMax(0.0).norm();
-    }
-
-    void expectInputError(const std::function<void()> &action, const std::vector<std::string> &parts)
-    {
-        try
-        {
-            action();
-            ADD_FAILURE() << "no InputError";
-        }
-        catch (const InputError &error)
-        {
-            for (const std::string &part : parts)
-                EXPECT_NE(std::string(error.what()).find(part), std::string::npos)
-                    << "'" << error.what() << "' does not contain '" << part << "'";
-        }
     }
 }  // namespace
 

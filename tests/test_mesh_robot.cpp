@@ -18,6 +18,7 @@
 #include "burstar/robot/robot_model.h"
 #include "burstar/robot/urdf_loader.h"
 #include "burstar/scene/scene.h"
+#include "expect_input_error.h"
 #include "mesh_files.h"
 #include "temporary_directory.h"
 
@@ -27,21 +28,6 @@ using namespace burstar_test;
 namespace
 {
     const std::string kConfigs = std::string(BURSTAR_SOURCE_DIR) + "/configs/";
-
-    void expectInputError(const std::function<void()> &action, const std::vector<std::string> &parts)
-    {
-        try
-        {
-            action();
-            ADD_FAILURE() << "no InputError";
-        }
-        catch (const InputError &error)
-        {
-            for (const std::string &part : parts)
-                EXPECT_NE(std::string(error.what()).find(part), std::string::npos)
-                    << "'" << error.what() << "' does not contain '" << part << "'";
-        }
-    }
 
     std::string meshLink(const std::string &name, const std::string &filename, const std::string &extra = "",
                          const std::string &origin = "<origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>")

@@ -2,9 +2,7 @@
 // the guarantees every bur successor and every returned path must meet.
 
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include <gtest/gtest.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -18,6 +16,7 @@
 #include "burstar/search/lattice.h"
 #include "spine_check.h"
 #include "config_problems.h"
+#include "csv_rows.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -36,20 +35,9 @@ namespace
     std::map<std::string, PaperRow> loadPaperTables()
     {
         std::map<std::string, PaperRow> rows;
-        std::ifstream file(kConfigs + "benchmarks/paper/reference/paper_tables_2dof.csv");
-        std::string line;
-        std::getline(file, line);
-        while (std::getline(file, line))
-        {
-            std::stringstream fields(line);
-            std::vector<std::string> f;
-            std::string field;
-            while (std::getline(fields, field, ','))
-                f.push_back(field);
-            if (f.size() != 8)
-                continue;
-            rows[f[0] + "/" + f[1] + "/" + f[2]] = {std::stod(f[7]), std::stoul(f[4])};
-        }
+        for (const auto &f : burstar_test::csvRows(kConfigs + "benchmarks/paper/reference/paper_tables_2dof.csv"))
+            if (f.size() == 8)
+                rows[f[0] + "/" + f[1] + "/" + f[2]] = {std::stod(f[7]), std::stoul(f[4])};
         return rows;
     }
 

@@ -123,19 +123,7 @@ namespace burstar
             {
                 if (obstacles.ballDistance(solid.pose.translation(), solid.boundRadius, o) >= std::min(best, cap))
                     return false;
-                const ObstacleSet::Entry &obstacle = obstacles.entry(o);
-                Eigen::Vector3d onRobot, onWorld;
-                const double distance =
-                    solidDistance(*solid.geometry, solid.pose, solid.mesh, *obstacle.geometry, obstacle.pose,
-                                  obstacle.mesh.get(), gjkTolerance_, onRobot, onWorld);
-                if (distance < best)
-                {
-                    best = distance;
-                    nearest = {o, -1, onRobot, onWorld};
-                    if (best <= 0.0 || best < stopBelow)
-                        return true;
-                }
-                return false;
+                return takeFclDistance(solid, o, stopBelow, best, nearest);
             };
             if (obstacles.visitNear(selections_[e], solid.pose.translation(), solidReach, visitSolid))
                 return true;
@@ -151,22 +139,24 @@ namespace burstar
         {
             const RobotBody::Part robotPart = body_.part(scratch.geometry, e, k);
             for (std::int32_t o : selections_[e].all)
-            {
-                const ObstacleSet::Entry &obstacle = obstacles_.entry(o);
-                Eigen::Vector3d onRobot, onWorld;
-                const double distance =
-                    solidDistance(*robotPart.geometry, robotPart.pose, robotPart.mesh, *obstacle.geometry,
-                                  obstacle.pose, obstacle.mesh.get(), gjkTolerance_, onRobot, onWorld);
-                if (distance < best)
-                {
-                    best = distance;
-                    nearest = {o, -1, onRobot, onWorld};
-                    if (best <= 0.0 || best < stopBelow)
-                        return true;
-                }
-            }
+                if (takeFclDistance(robotPart, o, stopBelow, best, nearest))
+                    return true;
         }
         return false;
+    }
+
+    bool WorldPairs::takeFclDistance(const RobotBody::Part &part, std::int32_t o, double stopBelow, double &best,
+                                     Nearest &nearest) const
+    {
+        const ObstacleSet::Entry &obstacle = obstacles_.entry(o);
+        Eigen::Vector3d onRobot, onWorld;
+        const double distance = solidDistance(*part.geometry, part.pose, part.mesh, *obstacle.geometry, obstacle.pose,
+                                              obstacle.mesh.get(), gjkTolerance_, onRobot, onWorld);
+        if (!(distance < best))
+            return false;
+        best = distance;
+        nearest = {o, -1, onRobot, onWorld};
+        return best <= 0.0 || best < stopBelow;
     }
 
     CollisionWorld::DistanceOutcome WorldPairs::distance(CollisionScratch &scratch,

@@ -52,6 +52,10 @@ namespace burstar
         bool linkDistanceFcl(const CollisionScratch &scratch, std::size_t e, double stopBelow, double &best,
                              Nearest &nearest) const;
         bool linkContact(CollisionScratch &scratch, std::size_t e) const;
+        /// One robot part against obstacle o through FCL: a nearer pair becomes best and nearest. True when that
+        /// settles the query (contact or below stopBelow).
+        bool takeFclDistance(const RobotBody::Part &part, std::int32_t o, double stopBelow, double &best,
+                             Nearest &nearest) const;
 
         const RobotBody &body_;
         const ObstacleSet &obstacles_;

@@ -443,15 +443,13 @@ namespace burstar
         return bestPath_ && opt_->isSatisfied(bestPath_->cost(opt_));
     }
 
-    std::shared_ptr<og::PathGeometric> ARAStarPlanner::searchPath() const
+    std::shared_ptr<og::PathGeometric> ARAStarPlanner::pathThrough(const std::vector<const double *> &waypoints) const
     {
         auto path = std::make_shared<og::PathGeometric>(si_);
         ob::State *state = si_->allocState();
-        for (const StateId id : search_->path())
+        for (const double *values : waypoints)
         {
-            if (graph_->isTerminal(id))
-                continue;
-            map_->fromVector(graph_->lattice().values(id), state);
+            map_->fromVector(values, state);
             if (collision_.piLimits)
                 si_->enforceBounds(state);  // a state the authors' +-pi admits, up to 1e-4 beyond the bounds
             path->append(state);
@@ -460,19 +458,21 @@ namespace burstar
         return path;
     }
 
+    std::shared_ptr<og::PathGeometric> ARAStarPlanner::searchPath() const
+    {
+        std::vector<const double *> waypoints;
+        for (const StateId id : search_->path())
+            if (!graph_->isTerminal(id))
+                waypoints.push_back(graph_->lattice().values(id));
+        return pathThrough(waypoints);
+    }
+
     std::shared_ptr<og::PathGeometric> ARAStarPlanner::guidePath() const
     {
-        auto path = std::make_shared<og::PathGeometric>(si_);
-        ob::State *state = si_->allocState();
+        std::vector<const double *> waypoints;
         for (const auto &waypoint : guide_)
-        {
-            map_->fromVector(waypoint.data(), state);
-            if (collision_.piLimits)
-                si_->enforceBounds(state);  // found in the search's space, whose bounds may be +-pi
-            path->append(state);
-        }
-        si_->freeState(state);
-        return path;
+            waypoints.push_back(waypoint.data());
+        return pathThrough(waypoints);
     }
 
     void ARAStarPlanner::offerGuide(std::chrono::steady_clock::time_point started)

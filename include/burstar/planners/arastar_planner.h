@@ -222,6 +222,9 @@ namespace burstar
         void buildSearch();
         void continueSearch(const ompl::base::PlannerTerminationCondition &ptc,
                             std::chrono::steady_clock::time_point started);
+        /// An OMPL path through joint vectors of the search's space, each brought within the problem's bounds.
+        std::shared_ptr<ompl::geometric::PathGeometric>
+        pathThrough(const std::vector<const double *> &waypoints) const;
         /// The search's path and the guide's, as OMPL paths.
         std::shared_ptr<ompl::geometric::PathGeometric> searchPath() const;
         std::shared_ptr<ompl::geometric::PathGeometric> guidePath() const;
