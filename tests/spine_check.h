@@ -41,7 +41,7 @@ namespace burstar_test
         SpineCheck result;
         burstar::BurPrimitives burs(si, provider, map, options);
         burstar::JointLattice lattice;
-        burstar::JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0)};
+        burstar::JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0), {}};
         for (std::size_t j = 0; j < map.size(); ++j)
             joints.wraps[j] = map.wraps(j) ? 1 : 0;
         std::vector<burstar::Move> moves;

@@ -178,7 +178,7 @@ TEST_F(AuthorsPreset, TheVoxelModelNeedsBurstarsChecker)
 TEST_F(AuthorsPreset, TheFirstStateLatticeKeepsTheFirstValuesOfEveryKeyCell)
 {
     JointLattice lattice;
-    JointLattice::Joints joints{{-3.14159, -3.14159}, {3.14159, 3.14159}, {0, 0}};
+    JointLattice::Joints joints{{-3.14159, -3.14159}, {3.14159, 3.14159}, {0, 0}, {}};
     const double start[] = {0.5, -0.3};
     lattice.reset(joints, start, 8 * kDegree, JointLattice::Identity::FirstState, kDegree);
     ASSERT_EQ(lattice.size(), 1u);

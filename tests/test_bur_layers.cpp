@@ -202,7 +202,7 @@ TEST_F(BurLayers, LayeredSpinesAreNeverShorterAndSometimesLonger)
         ASSERT_TRUE(layered.layered());
         ASSERT_FALSE(paper.layered());
         JointLattice lattice;
-        JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0)};
+        JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0), {}};
         std::mt19937 random(7u);
         std::uniform_real_distribution<double> unit(0.0, 1.0);
         std::vector<Move> a, b;

@@ -293,7 +293,7 @@ TEST_F(ClearanceBoundTest, ATestProviderGetsLayeredBursThatAreFree)
     const double spacing = 4.0 * kDegree;
     const auto states = freeStates(150, 7u);
     JointLattice lattice;
-    JointLattice::Joints joints{arm.map->lower(), arm.map->upper(), std::vector<char>(kJoints, 0)};
+    JointLattice::Joints joints{arm.map->lower(), arm.map->upper(), std::vector<char>(kJoints, 0), {}};
     std::vector<Move> a, b;
     std::size_t longer = 0;
     for (const auto &q : states)
@@ -384,7 +384,7 @@ TEST_F(ClearanceBoundTest, AProviderWithoutABoundKeepsOneLayer)
     BurPrimitives burs(si, *checker, map, options);
     EXPECT_FALSE(burs.layered());
     JointLattice lattice;
-    JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(2, 0)};
+    JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(2, 0), {}};
     const double q[2] = {0.7, 0.7};
     lattice.reset(joints, q, 0.01);
     std::vector<Move> moves;

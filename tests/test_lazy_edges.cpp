@@ -819,7 +819,7 @@ TEST_F(LazyEdges, PublishedPathsAreCheckedEdgeByEdgeAndFreeEvenWhenSolveIsCutSho
             burstar::BurPrimitives::Options burOptions;
             burstar::BurPrimitives burs(si, *problem.checker, problem.checker->jointMap(), burOptions);
             const burstar::JointVectorMap &map = problem.checker->jointMap();
-            burstar::JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0)};
+            burstar::JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0), {}};
             const double delta = c.degrees * M_PI / 180.0;
             CoverageCheck coverage{*recorder, nullptr, delta};
             if (c.burs)

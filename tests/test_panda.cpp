@@ -121,7 +121,7 @@ TEST_F(PandaPlanning, InAnEmptySceneSpinesAreBoundedBySelfCollision)
     fiveLayers.layers = 5;
     burstar::BurPrimitives one(si, *problem.checker, map, {}), five(si, *problem.checker, map, fiveLayers);
     burstar::JointLattice lattice;
-    burstar::JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0)};
+    burstar::JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0), {}};
     std::vector<burstar::Move> a, b;
     for (const auto &q : samples)
     {

@@ -9,7 +9,7 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
-#include <ompl/base/spaces/SE3StateSpace.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
@@ -371,8 +371,9 @@ TEST_F(GenericPlanners, BadParametersAreRejected)
 
 TEST_F(GenericPlanners, UnsupportedSpaceIsNamedAtSetup)
 {
-    auto space = std::make_shared<ob::SE3StateSpace>();
-    ob::RealVectorBounds bounds(3);
+    // Dubins curves are not the straight lines the lattice's edges are.
+    auto space = std::make_shared<ob::DubinsStateSpace>(0.2);
+    ob::RealVectorBounds bounds(2);
     bounds.setLow(-1);
     bounds.setHigh(1);
     space->setBounds(bounds);
@@ -385,11 +386,11 @@ TEST_F(GenericPlanners, UnsupportedSpaceIsNamedAtSetup)
     try
     {
         planner.setup();
-        FAIL() << "setup accepted an SE3 space";
+        FAIL() << "setup accepted a Dubins space";
     }
     catch (const ompl::Exception &e)
     {
-        EXPECT_NE(std::string(e.what()).find("SO3"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("interpolation of its own"), std::string::npos) << e.what();
     }
 }
 

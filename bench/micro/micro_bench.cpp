@@ -272,7 +272,7 @@ namespace burstar::micro
             BurPrimitives burs(spaceInformation(s), *s.problem.checker, s.problem.checker->jointMap(), options);
             const JointVectorMap &map = s.problem.checker->jointMap();
             JointLattice lattice;
-            JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0)};
+            JointLattice::Joints joints{map.lower(), map.upper(), std::vector<char>(map.size(), 0), {}};
             std::vector<Move> moves;
             std::size_t i = 0;
             for (auto _ : state)

@@ -58,6 +58,9 @@ namespace burstar
         // compound spaces, the ones JointVectorMap maps), so that states of either map to the same joint vectors.
         ob::StateSpacePtr widenedToPi(const ob::StateSpacePtr &space)
         {
+            // A rigid body's bounds are positions, never the authors' joint limits.
+            if (space->getType() == ob::STATE_SPACE_SE2 || space->getType() == ob::STATE_SPACE_SE3)
+                return space;
             if (auto *real = dynamic_cast<ob::RealVectorStateSpace *>(space.get()))
             {
                 ob::RealVectorBounds bounds = real->getBounds();

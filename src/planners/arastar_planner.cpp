@@ -57,6 +57,8 @@ namespace burstar
                              &ARAStarPlanner::getDeltaEpsilon, "0.1:0.1:10.");
         declareParam<double>("primitive_length", this, &ARAStarPlanner::setPrimitiveLength,
                              &ARAStarPlanner::getPrimitiveLength, "0.01:0.01:0.5");
+        declareParam<double>("translation_step", this, &ARAStarPlanner::setTranslationStep,
+                             &ARAStarPlanner::getTranslationStep, "0.:0.01:100.");
         declareParam<double>("planning_time", this, &ARAStarPlanner::setPlanningTime,
                              &ARAStarPlanner::getPlanningTime, "0.1:0.1:600.");
         declareParam<double>("repair_time", this, &ARAStarPlanner::setRepairTime, &ARAStarPlanner::getRepairTime,
@@ -131,6 +133,14 @@ namespace burstar
             throw ompl::Exception(getName() + ": primitive_length: expected a finite length > 0 (radians), got " +
                                   toString(radians));
         graphOptions_.resolution = radians;
+    }
+
+    void ARAStarPlanner::setTranslationStep(double length)
+    {
+        if (!(length >= 0.0) || !std::isfinite(length))
+            throw ompl::Exception(getName() + ": translation_step: expected a finite length >= 0 (0: 2% of the "
+                                  "largest extent of the position bounds), got " + toString(length));
+        graphOptions_.translationResolution = length;
     }
 
     void ARAStarPlanner::setPlanningTime(double seconds)

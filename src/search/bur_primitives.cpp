@@ -195,16 +195,21 @@ namespace burstar
                     authorsMoves(j, sign, firstLayer, room, unit, onGrid, useBurs, out);
                     continue;
                 }
-                const auto byLimit = std::int64_t(std::floor(room / cell + 1e-9));
+                // A wrapping joint's spine stays short of half a turn: OMPL interpolates the shorter way round,
+                // and at exactly pi either way may be taken.
+                const auto byLimit = joints.wraps[j] ? std::int64_t(std::ceil(kPi / cell - 1e-9)) - 1
+                                                     : std::int64_t(std::floor(room / cell + 1e-9));
+                // Only an infinite spine (radius 0) is cut: no joint can use more than its room.
+                const double longest = std::max(4.0 * kPi, room + cell);
                 const auto cellsOf = [&](double spine)
-                { return std::min(std::int64_t(std::ceil(std::min(spine, 4.0 * kPi) / cell)) - 1, byLimit); };
+                { return std::min(std::int64_t(std::ceil(std::min(spine, longest) / cell)) - 1, byLimit); };
                 double length = firstLayer;
                 std::int64_t cells = cellsOf(length);
                 // Beyond the self-collision bound nothing is certified, so layers stop there too.
                 const double self = layered ? selfSpine(j) : kInf;
                 if (layered && cells < byLimit && firstLayer < self)
                 {
-                    length = std::min(layeredSpine(q, j, sign, std::min({self, room + cell, 4.0 * kPi})), self);
+                    length = std::min(layeredSpine(q, j, sign, std::min({self, room + cell, longest})), self);
                     const std::int64_t layeredCells = cellsOf(length);
                     if (layeredCells > std::max<std::int64_t>(cells, 0))
                     {

@@ -65,9 +65,28 @@ namespace burstar
     {
         options_ = options;
         inGoalRegion_ = std::move(inGoalRegion);
-        JointLattice::Joints joints{map_.lower(), map_.upper(), {}};
+        JointLattice::Joints joints{map_.lower(), map_.upper(), {}, {}};
         for (std::size_t j = 0; j < map_.size(); ++j)
             joints.wraps.push_back(map_.wraps(j) ? 1 : 0);
+        weight_.assign(map_.size(), 1.0);
+        double extent = 0.0;
+        for (std::size_t j = 0; j < map_.size(); ++j)
+            if (map_.isTranslation(j))
+                extent = std::max(extent, map_.upper()[j] - map_.lower()[j]);
+        if (extent > 0.0)
+        {
+            const double step =
+                options.translationResolution > 0.0 ? options.translationResolution : 0.02 * extent;
+            if (!std::isfinite(step))
+                throw std::invalid_argument("translation resolution must be finite (bounded positions)");
+            joints.scale.assign(map_.size(), 1.0);
+            for (std::size_t j = 0; j < map_.size(); ++j)
+                if (map_.isTranslation(j))
+                {
+                    joints.scale[j] = step / options.resolution;
+                    weight_[j] = options.resolution / step;
+                }
+        }
         lattice_.reset(joints, start, options.resolution, options.lattice, kDegree);
 
         targets_.clear();
@@ -150,6 +169,7 @@ namespace burstar
             double d = std::abs(a[j] - b[j]);
             if (map_.wraps(j) && d > kPi)
                 d = 2.0 * kPi - d;
+            d *= weight_[j];
             sum += d * d;
         }
         return std::sqrt(sum);

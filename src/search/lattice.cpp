@@ -32,7 +32,15 @@ namespace burstar
         dimension_ = joints.lower.size();
         size_ = 0;
         anchor_.assign(anchor, anchor + dimension_);
-        spacing_.assign(dimension_, resolution);
+        if (!joints.scale.empty() && joints.scale.size() != dimension_)
+            throw std::invalid_argument("lattice scale must have one entry per joint");
+        const auto scaleOf = [&](std::size_t j) { return joints.scale.empty() ? 1.0 : joints.scale[j]; };
+        for (std::size_t j = 0; j < dimension_; ++j)
+            if (!(scaleOf(j) > 0.0) || !std::isfinite(scaleOf(j)))
+                throw std::invalid_argument("lattice scale must be positive and finite");
+        spacing_.resize(dimension_);
+        for (std::size_t j = 0; j < dimension_; ++j)
+            spacing_[j] = resolution * scaleOf(j);
         cellsPerTurn_.assign(dimension_, 0);
         minCell_.assign(dimension_, 0);
         maxCell_.assign(dimension_, 0);
@@ -46,8 +54,8 @@ namespace burstar
             }
             else
             {
-                minCell_[j] = std::int32_t(std::ceil((joints.lower[j] - anchor[j]) / resolution - kCellSlack));
-                maxCell_[j] = std::int32_t(std::floor((joints.upper[j] - anchor[j]) / resolution + kCellSlack));
+                minCell_[j] = std::int32_t(std::ceil((joints.lower[j] - anchor[j]) / spacing_[j] - kCellSlack));
+                maxCell_[j] = std::int32_t(std::floor((joints.upper[j] - anchor[j]) / spacing_[j] + kCellSlack));
             }
         }
         cells_.clear();
@@ -66,7 +74,8 @@ namespace burstar
             return;
         }
         // The authors' key grid (SMPL's ManipLattice): span / round(span / resolution) per bounded joint.
-        spacing_.assign(dimension_, resolution);
+        for (std::size_t j = 0; j < dimension_; ++j)
+            spacing_[j] = resolution * scaleOf(j);
         keySpacing_.assign(dimension_, 0.0);
         keysPerTurn_.assign(dimension_, 0);
         for (std::size_t j = 0; j < dimension_; ++j)
@@ -79,7 +88,7 @@ namespace burstar
             else
             {
                 const double span = std::abs(joints.upper[j] - joints.lower[j]);
-                keySpacing_[j] = span / std::max(1, int(std::round(span / keyResolution)));
+                keySpacing_[j] = span / std::max(1, int(std::round(span / (keyResolution * scaleOf(j)))));
             }
         }
         keyOf(anchor, scratchCell_.data());

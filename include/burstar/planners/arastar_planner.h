@@ -57,6 +57,10 @@ namespace burstar
         double getDeltaEpsilon() const { return searchOptions_.epsilonStep; }
         void setPrimitiveLength(double radians);
         double getPrimitiveLength() const { return graphOptions_.resolution; }
+        /// The lattice step of a rigid body's position (SE2, SE3), in the problem's length unit; 0 (the
+        /// default): 2% of the largest extent of the position bounds. primitive_length is the rotation step.
+        void setTranslationStep(double length);
+        double getTranslationStep() const { return graphOptions_.translationResolution; }
         void setPlanningTime(double seconds);
         double getPlanningTime() const { return planningTime_; }
         void setRepairTime(double seconds);

@@ -35,6 +35,10 @@ namespace burstar
         struct Options
         {
             double resolution{0.1};  ///< lattice spacing, radians
+            /// Lattice spacing of the dimensions that are positions of a rigid body (JointVectorMap::
+            /// isTranslation), in the problem's length unit; 0: 2% of the largest extent of their bounds.
+            /// Distances (edge costs, the heuristic) count such a step as one `resolution` step.
+            double translationResolution{0.0};
             bool goalConnection{true};
             /// The authors' fixed-primitive planner tries the goal connection before the primitives, their bur
             /// planner after them; the order only decides ties.
@@ -78,7 +82,8 @@ namespace burstar
         const std::vector<StateId> &goalTargets() const { return targets_; }
         bool isTerminal(StateId state) const { return state == terminal_; }
 
-        /// Joint-space Euclidean distance, the shorter way round for wrapping joints.
+        /// Joint-space Euclidean distance, the shorter way round for wrapping joints, a rigid body's position
+        /// counted in units of Options::translationResolution / Options::resolution.
         double distance(const double *a, const double *b) const;
         double edgeCost(StateId from, StateId to) const;
 
@@ -124,6 +129,7 @@ namespace burstar
         /// iterations. Only for up to 32 joints.
         GrowArray<std::uint64_t> primitiveKnown_;
         std::vector<double> degreeSpacing_;  ///< EdgeCost::AuthorsL1 cell size per joint
+        std::vector<double> weight_;         ///< per joint, what distance() multiplies its difference by
         std::vector<Move> moves_;
         ompl::base::State *from_;
         ompl::base::State *to_;

@@ -37,6 +37,9 @@ namespace burstar
             std::vector<double> lower;
             std::vector<double> upper;
             std::vector<char> wraps;
+            /// Per joint that does not wrap: its spacing (and FirstState key spacing) in units of the
+            /// resolution, for dimensions measured in other units (a rigid body's position). Empty: all 1.
+            std::vector<double> scale;
         };
 
         JointLattice() = default;
