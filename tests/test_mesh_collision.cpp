@@ -8,6 +8,7 @@
 #include <fstream>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@
 #include "burstar/robot/robot_model.h"
 #include "burstar/robot/urdf_loader.h"
 #include "burstar/scene/scene.h"
+#include "cli_runner.h"
 #include "mesh_files.h"
 #include "temporary_directory.h"
 
@@ -444,38 +446,151 @@ namespace
         return fcl::collide(a.get(), poseA, b.get(), poseB, request, result) > 0;
     }
 
+    /// The independent check of a UR5 path: FCL collide on the test's own geometry, every 0.2 degree of joint
+    /// motion, against every obstacle and over the robot's self-collision pairs; plus containment in the closed
+    /// mesh obstacles by their analytic solids (a wall box, the notched block).
+    class IndependentUr5Check
+    {
+    public:
+        explicit IndependentUr5Check(const PlanningProblem &problem) : robot_(*problem.robot)
+        {
+            for (const Obstacle &obstacle : problem.scene.obstacles)
+                obstacles_.emplace_back(testGeometry(obstacle.shape), obstacle.shape.pose);
+            linkGeometry_.resize(robot_.linkCount());
+            for (std::size_t k = 0; k < robot_.linkCount(); ++k)
+                for (const Shape &shape : robot_.links()[k].shapes)
+                    linkGeometry_[k].emplace_back(testGeometry(shape), &shape);
+            wallPose_ = problem.scene.obstacles[3].shape.pose;
+            blockPose_ = problem.scene.obstacles[4].shape.pose;
+        }
+
+        bool collides(const std::vector<double> &q) const
+        {
+            const std::vector<Eigen::Isometry3d> poses = robot_.forwardKinematics(q);
+            for (std::size_t k = 0; k < robot_.linkCount(); ++k)
+                for (const auto &[geometry, shape] : linkGeometry_[k])
+                {
+                    const Eigen::Isometry3d at = poses[k] * shape->pose;
+                    for (const auto &[obstacle, obstaclePose] : obstacles_)
+                        if (fclTouch(geometry, at, obstacle, obstaclePose))
+                            return true;
+                    if (insideSolid(at * shape->mesh->vertices()[0]))
+                        return true;
+                }
+            for (const auto &[a, b] : robot_.selfCollisionPairs())
+                for (const auto &[ga, sa] : linkGeometry_[a])
+                    for (const auto &[gb, sb] : linkGeometry_[b])
+                        if (fclTouch(ga, poses[a] * sa->pose, gb, poses[b] * sb->pose))
+                            return true;
+            return false;
+        }
+
+        /// Checks every straight joint-space segment of the path; returns the number of states checked.
+        std::size_t checkPath(const std::vector<std::vector<double>> &path) const
+        {
+            const double step = 0.2 * kUr5Pi / 180.0;
+            std::size_t checked = 0;
+            for (std::size_t s = 0; s + 1 < path.size(); ++s)
+            {
+                const std::vector<double> &a = path[s], &b = path[s + 1];
+                double longest = 0.0;
+                for (int j = 0; j < 6; ++j)
+                    longest = std::max(longest, std::abs(b[j] - a[j]));
+                const int count = std::max(1, static_cast<int>(std::ceil(longest / step)));
+                for (int i = 0; i <= count; ++i)
+                {
+                    std::vector<double> q(6);
+                    for (int j = 0; j < 6; ++j)
+                        q[j] = a[j] + (b[j] - a[j]) * i / count;
+                    EXPECT_FALSE(collides(q)) << "path segment " << s << " sample " << i << " of " << count;
+                    if (collides(q))
+                        return checked;
+                    ++checked;
+                }
+            }
+            return checked;
+        }
+
+    private:
+        bool insideSolid(const Eigen::Vector3d &p) const
+        {
+            const Eigen::Vector3d w = wallPose_.inverse() * p;
+            const bool inWall = std::abs(w.x()) < 0.06 && std::abs(w.y()) < 0.25 && std::abs(w.z()) < 0.225;
+            return inWall || insideNotchedBlock((blockPose_.inverse() * p) / 0.15);
+        }
+
+        const RobotModel &robot_;
+        std::vector<std::pair<FclGeometryPtr, Eigen::Isometry3d>> obstacles_;
+        std::vector<std::vector<std::pair<FclGeometryPtr, const Shape *>>> linkGeometry_;
+        Eigen::Isometry3d wallPose_, blockPose_;
+    };
+
+    const std::string kUr5Joints[] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                                      "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
+    const std::vector<double> kUr5Start = {-1.0, 0.9, 0.7, 0.0, 0.0, 0.0};
+    const std::vector<double> kUr5Goal = {1.0, 0.9, 0.7, 0.5, 0.0, 0.0};
+
+    /// The "path" of burstar plan's JSON: an array of arrays of numbers.
+    std::vector<std::vector<double>> jsonPath(const std::string &json)
+    {
+        std::vector<std::vector<double>> path;
+        const std::size_t key = json.find("\"path\"");
+        if (key == std::string::npos)
+            return path;
+        std::size_t i = json.find('[', key) + 1;
+        while (i < json.size())
+        {
+            while (i < json.size() && (json[i] == ' ' || json[i] == ',' || json[i] == '\n'))
+                ++i;
+            if (json[i] == ']')
+                break;
+            if (json[i] != '[')
+                return {};
+            const std::size_t close = json.find(']', i);
+            std::istringstream numbers(json.substr(i + 1, close - i - 1));
+            std::vector<double> state;
+            std::string number;
+            while (std::getline(numbers, number, ','))
+                state.push_back(std::stod(number));
+            path.push_back(state);
+            i = close + 1;
+        }
+        return path;
+    }
+
     class Ur5Meshes : public TemporaryDirectoryTest
     {
     protected:
         std::string path(const std::string &relative) const { return (dir_ / relative).string(); }
+
+        /// Writes the meshes, the URDF, the scene and the request into the test's directory.
+        void writeProblem() const
+        {
+            std::filesystem::create_directories(path("meshes"));
+            writeBinaryStl(path("meshes/unit_cylinder.stl"), cylinderMesh(1.0, 1.0, 24));
+            writeAsciiStl(path("meshes/unit_box.stl"), boxMesh({1.0, 1.0, 1.0}));
+            writeBinaryStl(path("meshes/wrist.stl"), cylinderMesh(0.045, 0.11, 20));
+            std::ofstream(path("ur5.urdf")) << ur5Urdf();
+            std::ofstream(path("scene.yaml")) << ur5Scene();
+            std::string request = "group_name: manipulator\nstart_state:\n  joint_state:\n    name: [";
+            for (int j = 0; j < 6; ++j)
+                request += std::string(j ? ", " : "") + kUr5Joints[j];
+            request += "]\n    position: [";
+            for (int j = 0; j < 6; ++j)
+                request += (j ? ", " : "") + std::to_string(kUr5Start[j]);
+            request += "]\ngoal_constraints:\n  - joint_constraints:\n";
+            for (int j = 0; j < 6; ++j)
+                request += "      - {joint_name: " + kUr5Joints[j] + ", position: " + std::to_string(kUr5Goal[j]) +
+                           ", tolerance_above: 0, tolerance_below: 0}\n";
+            std::ofstream(path("request.yaml")) << request;
+        }
     };
 }  // namespace
 
 TEST_F(Ur5Meshes, PlansAmongPrimitivesAndInlineMeshesAndThePathPassesADenseFclCheck)
 {
-    std::filesystem::create_directories(path("meshes"));
-    writeBinaryStl(path("meshes/unit_cylinder.stl"), cylinderMesh(1.0, 1.0, 24));
-    writeAsciiStl(path("meshes/unit_box.stl"), boxMesh({1.0, 1.0, 1.0}));
-    TriangleSoup wrist = cylinderMesh(0.045, 0.11, 20);
-    writeBinaryStl(path("meshes/wrist.stl"), wrist);
-    std::ofstream(path("ur5.urdf")) << ur5Urdf();
-    std::ofstream(path("scene.yaml")) << ur5Scene();
-    const std::string joints[] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
-                                  "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
-    const std::vector<double> start = {-1.0, 0.9, 0.7, 0.0, 0.0, 0.0};
-    const std::vector<double> goal = {1.0, 0.9, 0.7, 0.5, 0.0, 0.0};
-    std::string request = "group_name: manipulator\nstart_state:\n  joint_state:\n    name: [";
-    for (int j = 0; j < 6; ++j)
-        request += std::string(j ? ", " : "") + joints[j];
-    request += "]\n    position: [";
-    for (int j = 0; j < 6; ++j)
-        request += (j ? ", " : "") + std::to_string(start[j]);
-    request += "]\ngoal_constraints:\n  - joint_constraints:\n";
-    for (int j = 0; j < 6; ++j)
-        request += "      - {joint_name: " + joints[j] + ", position: " + std::to_string(goal[j]) +
-                   ", tolerance_above: 0, tolerance_below: 0}\n";
-    std::ofstream(path("request.yaml")) << request;
-
+    writeProblem();
+    const std::vector<double> &start = kUr5Start, &goal = kUr5Goal;
     PlanningProblem problem = loadPlanningProblem(path("ur5.urdf"), "", path("scene.yaml"), path("request.yaml"));
     const RobotModel &robot = *problem.robot;
     for (const Link &link : robot.links())
@@ -501,71 +616,35 @@ TEST_F(Ur5Meshes, PlansAmongPrimitivesAndInlineMeshesAndThePathPassesADenseFclCh
     problem.setup->setPlanner(planner);
     ASSERT_EQ(problem.setup->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
 
-    // The independent check: FCL collide on the test's own geometry, every 0.2 degree of joint motion, against
-    // every obstacle and over the robot's self-collision pairs; plus containment in the closed mesh obstacles by
-    // their analytic solids (a wall box, the notched block).
-    std::vector<std::pair<FclGeometryPtr, Eigen::Isometry3d>> obstacles;
-    for (const Obstacle &obstacle : problem.scene.obstacles)
-        obstacles.emplace_back(testGeometry(obstacle.shape), obstacle.shape.pose);
-    std::vector<std::vector<std::pair<FclGeometryPtr, const Shape *>>> linkGeometry(robot.linkCount());
-    for (std::size_t k = 0; k < robot.linkCount(); ++k)
-        for (const Shape &shape : robot.links()[k].shapes)
-            linkGeometry[k].emplace_back(testGeometry(shape), &shape);
-    const Eigen::Isometry3d wallPose = problem.scene.obstacles[3].shape.pose;
-    const Eigen::Isometry3d blockPose = problem.scene.obstacles[4].shape.pose;
-    const auto insideSolid = [&](const Eigen::Vector3d &p)
-    {
-        const Eigen::Vector3d w = wallPose.inverse() * p;
-        const bool inWall = std::abs(w.x()) < 0.06 && std::abs(w.y()) < 0.25 && std::abs(w.z()) < 0.225;
-        return inWall || insideNotchedBlock((blockPose.inverse() * p) / 0.15);
-    };
-    const auto collides = [&](const std::vector<double> &q)
-    {
-        const std::vector<Eigen::Isometry3d> poses = robot.forwardKinematics(q);
-        for (std::size_t k = 0; k < robot.linkCount(); ++k)
-            for (const auto &[geometry, shape] : linkGeometry[k])
-            {
-                const Eigen::Isometry3d at = poses[k] * shape->pose;
-                for (const auto &[obstacle, obstaclePose] : obstacles)
-                    if (fclTouch(geometry, at, obstacle, obstaclePose))
-                        return true;
-                if (insideSolid(at * shape->mesh->vertices()[0]))
-                    return true;
-            }
-        for (const auto &[a, b] : robot.selfCollisionPairs())
-            for (const auto &[ga, sa] : linkGeometry[a])
-                for (const auto &[gb, sb] : linkGeometry[b])
-                    if (fclTouch(ga, poses[a] * sa->pose, gb, poses[b] * sb->pose))
-                        return true;
-        return false;
-    };
-    const ompl::geometric::PathGeometric &path = problem.setup->getSolutionPath();
-    ASSERT_GE(path.getStateCount(), 2u);
-    const auto values = [](const ob::State *state)
+    ompl::geometric::PathGeometric &solution = problem.setup->getSolutionPath();
+    ASSERT_GE(solution.getStateCount(), 2u);
+    std::vector<std::vector<double>> path;
+    for (const ob::State *state : solution.getStates())
     {
         const double *v = state->as<ob::RealVectorStateSpace::StateType>()->values;
-        return std::vector<double>(v, v + 6);
-    };
-    const double step = 0.2 * kUr5Pi / 180.0;
-    std::size_t checked = 0;
-    for (std::size_t s = 0; s + 1 < path.getStateCount(); ++s)
-    {
-        const std::vector<double> a = values(path.getState(s)), b = values(path.getState(s + 1));
-        double longest = 0.0;
-        for (int j = 0; j < 6; ++j)
-            longest = std::max(longest, std::abs(b[j] - a[j]));
-        const int count = std::max(1, static_cast<int>(std::ceil(longest / step)));
-        for (int i = 0; i <= count; ++i)
-        {
-            std::vector<double> q(6);
-            for (int j = 0; j < 6; ++j)
-                q[j] = a[j] + (b[j] - a[j]) * i / count;
-            ASSERT_FALSE(collides(q)) << "path segment " << s << " sample " << i << " of " << count;
-            ++checked;
-        }
+        path.emplace_back(v, v + 6);
     }
-    EXPECT_GT(checked, 100u);
-    const std::vector<double> last = values(path.getState(path.getStateCount() - 1));
+    EXPECT_GT(IndependentUr5Check(problem).checkPath(path), 100u);
     for (int j = 0; j < 6; ++j)
-        EXPECT_NEAR(last[j], goal[j], 1e-9);
+        EXPECT_NEAR(path.back()[j], goal[j], 1e-9);
+}
+
+TEST_F(Ur5Meshes, TheCommandLinePlansTheMeshArmAndItsPathPassesTheSameCheck)
+{
+    writeProblem();
+    const CliResult run = runCliIn(dir_.string(), {"plan", "--robot", "ur5.urdf", "--scene", "scene.yaml",
+                                                   "--request", "request.yaml", "--time", "60", "--json", "out.json"});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const std::string json = readWholeFile(path("out.json"));
+    EXPECT_NE(json.find("\"solved\": true"), std::string::npos) << json;
+    const std::vector<std::vector<double>> waypoints = jsonPath(json);
+    ASSERT_GE(waypoints.size(), 2u) << json;
+    for (int j = 0; j < 6; ++j)
+    {
+        EXPECT_NEAR(waypoints.front()[j], kUr5Start[j], 1e-9);
+        EXPECT_NEAR(waypoints.back()[j], kUr5Goal[j], 1e-9);
+    }
+    const PlanningProblem problem =
+        loadPlanningProblem(path("ur5.urdf"), "", path("scene.yaml"), path("request.yaml"));
+    EXPECT_GT(IndependentUr5Check(problem).checkPath(waypoints), 100u);
 }
