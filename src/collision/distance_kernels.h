@@ -9,6 +9,13 @@
 
 #include <Eigen/Core>
 
+// For the per-sphere loops: inlined, a closed-form kernel costs a few instructions per (sphere, obstacle), and
+// GCC's heuristics alone leave some of them out of line once a caller grows. BURSTAR_FLATTEN on a loop inlines
+// everything it calls that is not BURSTAR_NOINLINE.
+#define BURSTAR_ALWAYS_INLINE __attribute__((always_inline))
+#define BURSTAR_FLATTEN __attribute__((flatten))
+#define BURSTAR_NOINLINE __attribute__((noinline))
+
 namespace burstar::kernels
 {
     /// Box given by the rotation that takes world vectors into its frame, its centre and half side lengths.

@@ -102,4 +102,13 @@ namespace burstar
                 break;
         }
     }
+    Eigen::Vector3d ObstacleSet::meshClosestPoint(const Eigen::Vector3d &point, std::int32_t o) const
+    {
+        const Entry &obstacle = entry(o);
+        const MeshSolid &solid = meshes_[static_cast<std::size_t>(obstacle.index)];
+        const Eigen::Vector3d local = solid.local(point);
+        if (solid.mesh->contains(local))
+            return point;
+        return obstacle.pose * solid.mesh->closestSurfacePoint(local);
+    }
 }  // namespace burstar

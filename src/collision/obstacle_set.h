@@ -17,10 +17,6 @@
 #include "fcl_pairs.h"
 #include "obstacle_tree.h"
 
-// For the visitor lambdas of the per-sphere loops: inlined, a closed-form kernel costs a few instructions per
-// (sphere, obstacle); GCC's heuristics alone leave some of them out of line once a caller grows.
-#define BURSTAR_ALWAYS_INLINE __attribute__((always_inline))
-
 namespace burstar
 {
     /// Obstacles are indexed o in the scene's order. A new obstacle kind gets its flat array and its cases in
@@ -94,6 +90,8 @@ namespace burstar
         double ballDistance(const Eigen::Vector3d &centre, double radius, std::int32_t o) const;
         /// The point of obstacle o nearest to point (point itself inside).
         Eigen::Vector3d closestPoint(const Eigen::Vector3d &point, std::int32_t o) const;
+        /// closestPoint's mesh case, out of line so that closestPoint stays small enough to inline.
+        BURSTAR_NOINLINE Eigen::Vector3d meshClosestPoint(const Eigen::Vector3d &point, std::int32_t o) const;
         /// The point nearest to point of a convex set that holds obstacle o: the obstacle itself for the convex
         /// kinds, the mesh's bounding box (in the mesh frame) for a mesh. The separating planes of HalfSpaces
         /// need convexity.
@@ -319,13 +317,7 @@ namespace burstar
                                                        cylinder.radius, cylinder.halfLength);
             }
             case ShapeType::Mesh:
-            {
-                const MeshSolid &solid = meshes_[static_cast<std::size_t>(obstacle.index)];
-                const Eigen::Vector3d local = solid.local(point);
-                if (solid.mesh->contains(local))
-                    return point;
-                return obstacle.pose * solid.mesh->closestSurfacePoint(local);
-            }
+                return meshClosestPoint(point, o);
         }
         return point;
     }

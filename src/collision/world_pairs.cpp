@@ -62,8 +62,8 @@ namespace burstar
             scratch.nearestObstacle.resize(body_.linkCount());
     }
 
-    bool WorldPairs::linkDistance(const CollisionScratch &scratch, std::size_t e, double cap, double stopBelow,
-                                  double &best, Nearest &nearest) const
+    BURSTAR_FLATTEN bool WorldPairs::linkDistance(const CollisionScratch &scratch, std::size_t e, double cap,
+                                                  double stopBelow, double &best, Nearest &nearest) const
     {
         const RobotBody &body = body_;
         const ObstacleSet &obstacles = obstacles_;
@@ -237,29 +237,33 @@ namespace burstar
         return outcome;
     }
 
-    bool WorldPairs::linkContact(CollisionScratch &scratch, std::size_t e) const
+    bool WorldPairs::linkContactFcl(CollisionScratch &scratch, std::size_t e) const
     {
+        RobotGeometry &geometry = scratch.geometry;
+        if (!geometry.centresReady[e])
+            body_.placeCentres(geometry, e);
+        for (std::uint32_t k = 0; k < body_.link(e).partCount(); ++k)
+        {
+            const RobotBody::Part robotPart = body_.part(geometry, e, k);
+            for (std::int32_t o : selections_[e].all)
+            {
+                const ObstacleSet::Entry &obstacle = obstacles_.entry(o);
+                if (solidContact(*robotPart.geometry, robotPart.pose, robotPart.mesh, *obstacle.geometry,
+                                 obstacle.pose, obstacle.mesh.get()))
+                    return true;
+            }
+        }
+        return false;
+    }
+
+    BURSTAR_FLATTEN bool WorldPairs::linkContact(CollisionScratch &scratch, std::size_t e) const
+    {
+        if (fclOnly_)
+            return linkContactFcl(scratch, e);
         const RobotBody &body = body_;
         const ObstacleSet &obstacles = obstacles_;
         const RobotBody::GeometricLink &entry = body.link(e);
         RobotGeometry &geometry = scratch.geometry;
-        if (fclOnly_)
-        {
-            if (!geometry.centresReady[e])
-                body.placeCentres(geometry, e);
-            for (std::uint32_t k = 0; k < entry.partCount(); ++k)
-            {
-                const RobotBody::Part robotPart = body.part(geometry, e, k);
-                for (std::int32_t o : selections_[e].all)
-                {
-                    const ObstacleSet::Entry &obstacle = obstacles.entry(o);
-                    if (solidContact(*robotPart.geometry, robotPart.pose, robotPart.mesh, *obstacle.geometry,
-                                     obstacle.pose, obstacle.mesh.get()))
-                        return true;
-                }
-            }
-            return false;
-        }
 
         const Eigen::Vector3d &boundCentre = geometry.boundCentres[e];
         auto touches = [&](const auto &squaredDistance, std::int32_t obstacle) BURSTAR_ALWAYS_INLINE -> bool

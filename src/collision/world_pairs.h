@@ -47,15 +47,19 @@ namespace burstar
         struct Nearest;
 
         // Both return true when they stopped before checking every pair (contact or below stopBelow).
+        // linkDistance and linkContact are the per-sphere loops: flattened (BURSTAR_FLATTEN), so that every
+        // closed-form kernel is inlined into them however large they grow; what goes through FCL stays out of
+        // line (BURSTAR_NOINLINE), or flattening would pull FCL's traversals in.
         bool linkDistance(const CollisionScratch &scratch, std::size_t e, double cap, double stopBelow,
                           double &best, Nearest &nearest) const;
-        bool linkDistanceFcl(const CollisionScratch &scratch, std::size_t e, double stopBelow, double &best,
-                             Nearest &nearest) const;
+        BURSTAR_NOINLINE bool linkDistanceFcl(const CollisionScratch &scratch, std::size_t e, double stopBelow,
+                                              double &best, Nearest &nearest) const;
         bool linkContact(CollisionScratch &scratch, std::size_t e) const;
+        BURSTAR_NOINLINE bool linkContactFcl(CollisionScratch &scratch, std::size_t e) const;
         /// One robot part against obstacle o through FCL: a nearer pair becomes best and nearest. True when that
         /// settles the query (contact or below stopBelow).
-        bool takeFclDistance(const RobotBody::Part &part, std::int32_t o, double stopBelow, double &best,
-                             Nearest &nearest) const;
+        BURSTAR_NOINLINE bool takeFclDistance(const RobotBody::Part &part, std::int32_t o, double stopBelow,
+                                              double &best, Nearest &nearest) const;
 
         const RobotBody &body_;
         const ObstacleSet &obstacles_;
