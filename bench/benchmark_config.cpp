@@ -13,6 +13,7 @@
 
 #include "burstar/error.h"
 #include "burstar/planner_registry.h"
+#include "burstar/problem/omplapp_problem.h"
 
 namespace fs = boost::filesystem;
 
@@ -171,6 +172,39 @@ namespace burstar::bench
             std::string path_;
         };
 
+        // An OMPL.app problem file as a benchmark config: its [benchmark] values (burstar's defaults where
+        // absent) and the planners burstar has.
+        BenchmarkConfig fromOmplApp(const std::string &text, const std::string &path)
+        {
+            const OmplAppConfig app = parseOmplAppConfig(text, path);
+            BenchmarkConfig config;
+            config.file = path;
+            config.omplApp = true;
+            config.name = app.name;
+            config.timeLimit = app.timeLimit.value_or(config.timeLimit);
+            config.memoryLimit = app.memoryLimit.value_or(config.memoryLimit);
+            config.runCount = app.runCount.value_or(config.runCount);
+            config.simplify = app.simplify.value_or(config.simplify);
+            for (const OmplAppPlanner &planner : app.planners)
+            {
+                const std::string where = path + ":" + std::to_string(planner.line);
+                if (planner.type.empty())
+                {
+                    const std::string named = planner.name.empty() ? "" : " (" + planner.name + ")";
+                    config.skippedPlanners.push_back(where + ": planner." + planner.key + named +
+                                                     ": skipped, burstar has no such planner");
+                    continue;
+                }
+                PlannerInstance instance{planner.type, planner.name, "planner." + planner.key, planner.line, {}};
+                for (const auto &[parameter, value, line] : planner.parameters)
+                    instance.parameters.push_back({parameter, value, "planner." + planner.key + "." + parameter, line});
+                config.planners.push_back(std::move(instance));
+            }
+            if (config.planners.empty())
+                throw InputError(path, "planner", "at least one planner burstar has (the file's are all skipped)");
+            return config;
+        }
+
         bool isExperimentName(const std::string &name)
         {
             // The log format reads the experiment name as the last word of its line.
@@ -201,6 +235,8 @@ namespace burstar::bench
 
     BenchmarkConfig parseBenchmarkConfig(const std::string &text, const std::string &path)
     {
+        if (isOmplAppConfig(text))
+            return fromOmplApp(text, path);
         const Reader reader(path);
         BenchmarkConfig config;
         config.file = path;

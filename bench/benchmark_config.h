@@ -53,11 +53,20 @@ namespace burstar::bench
         // [planner]
         std::vector<PlannerInstance> planners;
 
+        /// An OMPL.app problem file (its [problem] names a world mesh): the problem is read by
+        /// burstar::loadOmplAppProblem from file, and robot, scene and request stay empty.
+        bool omplApp{false};
+        /// OMPL.app planner keys burstar has no planner for (aps, cforest, ...): skipped, one line each saying
+        /// where, for the caller to print.
+        std::vector<std::string> skippedPlanners;
+
         BenchmarkConfig();
     };
 
     /// Reads and checks a config file. Every unknown section, key or planner, every malformed value and every
-    /// missing required key is an InputError naming the file (with its line) and "section.key".
+    /// missing required key is an InputError naming the file (with its line) and "section.key". An OMPL.app
+    /// problem file (burstar::isOmplAppConfig) is read with burstar::parseOmplAppConfig instead, unchanged:
+    /// its planners burstar does not have are skipped (skippedPlanners), and none left is an InputError.
     BenchmarkConfig loadBenchmarkConfig(const std::string &path);
 
     /// The same on the file's text; relative paths are resolved against the directory of path.

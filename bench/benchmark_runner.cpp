@@ -199,23 +199,29 @@ namespace burstar::bench
     Experiment::Experiment(BenchmarkConfig config, const RobotLoadOptions &robotLoading)
       : config_(std::move(config))
     {
-        ProblemOptions problemOptions;
-        problemOptions.edgeResolution = config_.edgeResolution;
-        problemOptions.robot = robotLoading;
-        problem_ = loadPlanningProblem(config_.robot, config_.srdf, config_.scene, config_.request, problemOptions);
-        if (config_.dof && *config_.dof != problem_.robot->dof())
-            throw InputError(config_.file, "problem.dof",
-                             std::to_string(*config_.dof) + " joints, but the robot has " +
-                                 std::to_string(problem_.robot->dof()));
-
-        const ob::SpaceInformationPtr &si = problem_.setup->getSpaceInformation();
+        if (config_.omplApp)
+            rigid_ = loadOmplAppProblem(config_.file);
+        else
+        {
+            ProblemOptions problemOptions;
+            problemOptions.edgeResolution = config_.edgeResolution;
+            problemOptions.robot = robotLoading;
+            problem_ =
+                loadPlanningProblem(config_.robot, config_.srdf, config_.scene, config_.request, problemOptions);
+            if (config_.dof && *config_.dof != problem_.robot->dof())
+                throw InputError(config_.file, "problem.dof",
+                                 std::to_string(*config_.dof) + " joints, but the robot has " +
+                                     std::to_string(problem_.robot->dof()));
+        }
+        ompl::geometric::SimpleSetup &problemSetup = setup();
+        const ob::SpaceInformationPtr &si = problemSetup.getSpaceInformation();
         if (config_.stopAtFirstSolution)
         {
             // Path length, as every planner assumes without an objective; a threshold of infinity makes any
             // solution good enough, and the optimizing planners end their solve() on it.
             auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
             objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
-            problem_.setup->setOptimizationObjective(objective);
+            problemSetup.setOptimizationObjective(objective);
         }
         std::map<std::string, int> lineOfName;
         for (const PlannerInstance &instance : config_.planners)
@@ -225,7 +231,7 @@ namespace burstar::bench
                 planner->setName(instance.name);
             // The request's workspace box for the ARA* planners' voxel field; the config may replace it.
             if (auto *arastar = dynamic_cast<ARAStarPlanner *>(planner.get());
-                arastar && !problem_.request.workspace.empty())
+                arastar && !config_.omplApp && !problem_.request.workspace.empty())
                 arastar->setWorkspace(problem_.request.workspace);
             bool setOthers = false;
             for (const PlannerParameter &parameter : instance.parameters)
@@ -268,14 +274,14 @@ namespace burstar::bench
         }
 
         // Set up now, so that a planner that cannot work on this problem fails before hours of other runs.
-        problem_.setup->setPlanner(planners_.front());
+        problemSetup.setPlanner(planners_.front());
         for (std::size_t i = 0; i < planners_.size(); ++i)
         {
             try
             {
                 if (i == 0)
-                    problem_.setup->setup();
-                planners_[i]->setProblemDefinition(problem_.setup->getProblemDefinition());
+                    problemSetup.setup();
+                planners_[i]->setProblemDefinition(problemSetup.getProblemDefinition());
                 if (!planners_[i]->isSetup())
                     planners_[i]->setup();
             }
@@ -286,8 +292,19 @@ namespace burstar::bench
             }
         }
 
-        parameters_.emplace_back("dof", "INTEGER", std::to_string(problem_.robot->dof()));
-        parameters_.emplace_back("edge_resolution_deg", "REAL", formatNumber(config_.edgeResolution / kDegree));
+        if (config_.omplApp)
+        {
+            // The space's dimensions (SE2: 3, SE3: 6) and OMPL's validity-checking resolution, a fraction of the
+            // space's extent (OMPL.app's problems have no joint-space edge resolution).
+            parameters_.emplace_back("dof", "INTEGER", std::to_string(rigid_.checker->dimensions()));
+            parameters_.emplace_back("validity_resolution", "REAL",
+                                     formatNumber(si->getStateValidityCheckingResolution()));
+        }
+        else
+        {
+            parameters_.emplace_back("dof", "INTEGER", std::to_string(problem_.robot->dof()));
+            parameters_.emplace_back("edge_resolution_deg", "REAL", formatNumber(config_.edgeResolution / kDegree));
+        }
         std::set<double> lengths;
         for (const ob::PlannerPtr &planner : planners_)
             if (const auto *arastar = dynamic_cast<const ARAStarPlanner *>(planner.get()))
@@ -339,7 +356,7 @@ namespace burstar::bench
             const std::vector<unsigned> &runs = runsOf[e];
             if (runs.empty())
                 continue;  // a shard beyond run_count
-            ompl::geometric::SimpleSetup &setup = *experiment.problem().setup;
+            ompl::geometric::SimpleSetup &setup = experiment.setup();
             const std::string logPath = logFilePath(config, options);
 
             ExperimentLog log(setup, config.name);

@@ -11,6 +11,7 @@
 #include <ompl/base/Planner.h>
 
 #include "benchmark_config.h"
+#include "burstar/problem/omplapp_problem.h"
 #include "burstar/problem/planning_problem.h"
 
 namespace burstar::bench
@@ -30,9 +31,20 @@ namespace burstar::bench
         {
             return config_;
         }
+        /// The robot-and-scene problem; empty (no setup) for an OMPL.app config, see rigidProblem().
         const PlanningProblem &problem() const
         {
             return problem_;
+        }
+        /// The OMPL.app problem of an OMPL.app config (BenchmarkConfig::omplApp); empty otherwise.
+        const OmplAppProblem &rigidProblem() const
+        {
+            return rigid_;
+        }
+        /// The problem every planner runs on, of either kind.
+        ompl::geometric::SimpleSetup &setup() const
+        {
+            return config_.omplApp ? *rigid_.setup : *problem_.setup;
         }
         const std::vector<ompl::base::PlannerPtr> &planners() const
         {
@@ -48,6 +60,7 @@ namespace burstar::bench
     private:
         BenchmarkConfig config_;
         PlanningProblem problem_;
+        OmplAppProblem rigid_;
         std::vector<ompl::base::PlannerPtr> planners_;
         std::vector<std::tuple<std::string, std::string, std::string>> parameters_;
     };

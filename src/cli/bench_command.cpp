@@ -41,7 +41,9 @@ namespace burstar::cli
             "                     [--package-path DIR[:DIR...]]\n"
             "\n"
             "Runs each config (OMPL.app benchmark .cfg layout; docs/benchmark.md lists the keys) as one\n"
-            "experiment with ompl::tools::Benchmark: every planner on the same problem, validity checker and\n"
+            "experiment; OMPL.app's own problem files (a [problem] world = mesh: configs/omplapp/) are read\n"
+            "unchanged, their planners burstar does not have skipped with a message. Each runs\n"
+            "with ompl::tools::Benchmark: every planner on the same problem, validity checker and\n"
             "motion resolution, taking turns run by run. Writes DIR/<config>.log (OMPL's log format), adds the\n"
             "logs to DIR/results.db with ompl_benchmark_statistics -a, and writes DIR/report.md and plots.\n"
             "\n"
@@ -252,8 +254,12 @@ namespace burstar::cli
         std::map<std::string, std::string> logOwner;
         for (const std::string &file : configFiles)
         {
-            auto experiment = std::make_unique<bench::Experiment>(bench::loadBenchmarkConfig(file),
-                                                                  robotLoadOptions(packagePaths));
+            bench::BenchmarkConfig config = bench::loadBenchmarkConfig(file);
+            // OMPL.app's files list planners burstar does not have (aps, cforest): said, not fatal, so that
+            // they run unchanged.
+            for (const std::string &skipped : config.skippedPlanners)
+                std::cerr << "burstar bench: " << skipped << "\n";
+            auto experiment = std::make_unique<bench::Experiment>(std::move(config), robotLoadOptions(packagePaths));
             const std::string log = bench::logFilePath(experiment->config(), options);
             const auto [owner, fresh] = logOwner.emplace(log, file);
             if (!fresh)

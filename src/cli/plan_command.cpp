@@ -1,10 +1,12 @@
 // burstar plan: solve one problem with one planner and print the result as JSON.
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <sstream>
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
@@ -12,6 +14,7 @@
 #include "burstar/planner_registry.h"
 #include "burstar/planners/arastar_planner.h"
 #include "burstar/planners/bur_arastar.h"
+#include "burstar/problem/omplapp_problem.h"
 #include "burstar/problem/planning_problem.h"
 #include "commands.h"
 #include "endpoint_check.h"
@@ -30,6 +33,8 @@ namespace burstar::cli
             "usage: burstar plan --robot URDF [--srdf SRDF] --scene SCENE.yaml --request REQUEST.yaml\n"
             "                    [--planner NAME] [--set KEY=VALUE ...] [--time SECONDS] [--json FILE]\n"
             "                    [--svg FILE] [--package-path DIR[:DIR...]]\n"
+            "       burstar plan --config PROBLEM.cfg [--planner NAME] [--set KEY=VALUE ...] [--time SECONDS]\n"
+            "                    [--json FILE]\n"
             "\n"
             "Solves one planning problem and prints a JSON object:\n"
             "  {\"planner\", \"status\", \"solved\", \"first_solution_time\", \"first_solution_expansions\",\n"
@@ -41,7 +46,12 @@ namespace burstar::cli
             "Times are in seconds; counts are null for planners that have none (RRTConnect, ...).\n"
             "Exit status: 0 solved, 1 bad input, 2 wrong usage, 3 no solution found.\n"
             "\n"
+            "With --config, the problem is an OMPL.app problem file (a rigid robot mesh in SE(2) or SE(3)\n"
+            "among a world mesh, e.g. configs/omplapp/3D/Home.cfg; docs/formats.md), its path states as\n"
+            "the space's values: [x, y, theta] or [x, y, z, qx, qy, qz, qw].\n"
+            "\n"
             "options:\n"
+            "  --config CFG      an OMPL.app problem file, instead of --robot, --scene and --request\n"
             "  --robot URDF      robot description\n"
             "  --srdf SRDF       planning group and disabled self-collision pairs (optional)\n"
             "  --package-path D  directories to find the packages of package://NAME/... mesh names in\n"
@@ -52,6 +62,7 @@ namespace burstar::cli
             "                    name (RRTConnect, RRTstar, BITstar, LazyPRM, ...)\n"
             "  --set KEY=VALUE   a planner parameter (repeatable), e.g. --set primitive_length=0.14\n"
             "  --time SECONDS    time limit; default: the request's allowed_planning_time, else 10\n"
+            "                    (with --config: 10; the file's time_limit is for burstar bench)\n"
             "  --json FILE       also write the JSON object to FILE\n"
             "  --svg FILE        draw the problem and the solution: a top view of the obstacles and of the\n"
             "                    robot along the path (the x-y projection for robots that are not planar arms);\n"
@@ -178,6 +189,146 @@ namespace burstar::cli
             if (!(out << renderPlanSvg(picture)))
                 throw InputError(file, "", "a writable file for --svg");
         }
+        // The JSON object of one run (see the usage text); values gives a path state's numbers.
+        std::string planJson(const ob::Planner &plannerRef, og::SimpleSetup &setup, const ob::PlannerStatus &status,
+                             std::size_t collisionChecks, std::size_t distanceQueries,
+                             const std::function<std::vector<double>(const ob::State *)> &values)
+        {
+            const ob::Planner *planner = &plannerRef;
+            const bool solved = status == ob::PlannerStatus::EXACT_SOLUTION;
+            const auto *arastar = dynamic_cast<const ARAStarPlanner *>(planner);
+            std::ostringstream text;
+            JsonWriter json(text, 2);
+            json.beginObject();
+            json.member("planner", planner->getName());
+            json.member("status", status.asString());
+            json.member("solved", solved);
+            json.key("first_solution_time");
+            if (!solved)
+                json.null();
+            else if (arastar)
+                json.value(arastar->firstSolutionTime());
+            else
+                json.value(setup.getLastPlanComputationTime());
+            json.key("first_solution_expansions");
+            if (arastar && solved)
+                json.value(static_cast<unsigned long long>(arastar->firstSolutionExpansions()));
+            else
+                json.null();
+            json.key("final_expansions");
+            if (arastar)
+                json.value(static_cast<unsigned long long>(arastar->expansions()));
+            else
+                json.null();
+            json.key("final_epsilon");
+            if (arastar && solved)
+                json.value(arastar->currentEpsilon());
+            else
+                json.null();
+            // With the experience heuristic the first solution is the guide path; the search's own comes after it.
+            if (arastar)
+            {
+                json.member("guide_time", arastar->guidePathTime());
+                json.key("search_solution_time");
+                if (arastar->searchSolutionTime() >= 0.0)
+                    json.value(arastar->searchSolutionTime());
+                else
+                    json.null();
+                json.key("search_solution_expansions");
+                if (arastar->searchSolutionTime() >= 0.0)
+                    json.value(static_cast<unsigned long long>(arastar->searchSolutionExpansions()));
+                else
+                    json.null();
+            }
+            json.member("state_checks", static_cast<unsigned long long>(collisionChecks));
+            json.member("distance_queries", static_cast<unsigned long long>(distanceQueries));
+            // BurARAstar's successor counts: spine moves, their cells, the generalized layers.
+            if (const auto *bur = dynamic_cast<const BurARAstar *>(planner); bur && bur->burPrimitives())
+            {
+                const BurPrimitives &burs = *bur->burPrimitives();
+                json.member("bur_spine_moves", static_cast<unsigned long long>(burs.spineMoves()));
+                json.member("bur_spine_cells", static_cast<unsigned long long>(burs.spineCells()));
+                json.member("bur_fallback_moves", static_cast<unsigned long long>(burs.fallbackMoves()));
+                json.member("bur_layer_evaluations", static_cast<unsigned long long>(burs.layerEvaluations()));
+                json.member("bur_layered_spines", static_cast<unsigned long long>(burs.layeredSpines()));
+                json.member("bur_layer_cells", static_cast<unsigned long long>(burs.layerCells()));
+            }
+            json.key("path_length");
+            if (solved)
+                json.value(setup.getSolutionPath().length());
+            else
+                json.null();
+            json.key("path").beginArray();
+            if (solved)
+                for (const ob::State *state : setup.getSolutionPath().getStates())
+                    json.numbers(values(state));
+            json.endArray();
+            json.endObject();
+
+    return text.str();
+        }
+
+        double timeLimitOf(const Options &options, double fallback)
+        {
+            if (!options.has("--time"))
+                return fallback;
+            const double timeLimit = parseNumber(options.get("--time"), "--time", "a time limit in seconds > 0");
+            if (!(timeLimit > 0.0) || !std::isfinite(timeLimit))
+                throw InputError("command line", "--time",
+                                 "a time limit in seconds > 0, got '" + options.get("--time") + "'");
+            return timeLimit;
+        }
+
+        void writeJson(const Options &options, const std::string &text)
+        {
+            std::cout << text << "\n";
+            if (options.has("--json"))
+            {
+                std::ofstream file(options.get("--json"));
+                if (!(file << text << "\n"))
+                    throw InputError(options.get("--json"), "", "a writable file for --json");
+            }
+        }
+
+        // plan --config: an OMPL.app problem file, a rigid body in SE(2) or SE(3).
+        int runPlanConfig(const Options &options)
+        {
+            for (const char *other : {"--robot", "--srdf", "--scene", "--request", "--package-path", "--svg"})
+                if (options.has(other))
+                    throw UsageError(std::string("--config names the whole problem: no ") + other + " with it");
+            for (const std::string &setting : options.all("--set"))
+                requireKeyValue(setting);
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+            const double timeLimit = timeLimitOf(options, kDefaultTime);
+
+            OmplAppProblem problem = loadOmplAppProblem(options.get("--config"));
+            og::SimpleSetup &setup = *problem.setup;
+            const ob::PlannerPtr planner = allocatePlanner(options.get("--planner", "BurARAstar"),
+                                                           setup.getSpaceInformation());
+            for (const std::string &setting : options.all("--set"))
+                applySetting(*planner, setting);
+            setup.setPlanner(planner);
+            setup.setup();
+            const ob::ProblemDefinitionPtr &pdef = setup.getProblemDefinition();
+            using Named = std::pair<const char *, const ob::State *>;
+            for (const auto &[which, state] : {Named{"start", pdef->getStartState(0)},
+                                               Named{"goal", setup.getGoal()->as<ob::GoalState>()->getState()}})
+                if (!problem.checker->isValid(state))
+                    std::cerr << "burstar plan: the " << which << " state of " << problem.config.file
+                              << " is in collision or out of the volume\n";
+            problem.checker->resetCounters();
+
+            const ob::PlannerStatus status = setup.solve(ob::timedPlannerTerminationCondition(timeLimit));
+            const ob::StateSpacePtr &space = setup.getStateSpace();
+            const std::string text = planJson(*planner, setup, status, problem.checker->collisionChecks(),
+                                              problem.checker->distanceQueries(), [&](const ob::State *state) {
+                                                  std::vector<double> values;
+                                                  space->copyToReals(values, state);
+                                                  return values;
+                                              });
+            writeJson(options, text);
+            return status == ob::PlannerStatus::EXACT_SOLUTION ? kExitOk : kExitNoSolution;
+        }
     }  // namespace
 
     int runPlan(int argc, char **argv)
@@ -185,7 +336,8 @@ namespace burstar::cli
         Options options;
         if (!options.parse(argc, argv,
                            {{"--robot"}, {"--srdf"}, {"--scene"}, {"--request"}, {"--planner"},
-                            {"--set", true}, {"--time"}, {"--json"}, {"--svg"}, {"--package-path", true}},
+                            {"--set", true}, {"--time"}, {"--json"}, {"--svg"}, {"--package-path", true},
+                            {"--config"}},
                            "plan"))
         {
             std::cout << kPlanUsage;
@@ -193,6 +345,8 @@ namespace burstar::cli
         }
         if (!options.positional().empty())
             throw UsageError("unexpected argument '" + options.positional().front() + "'");
+        if (options.has("--config"))
+            return runPlanConfig(options);
         options.require({"--robot", "--scene", "--request"}, "plan");
         // Usage is judged before any file is read.
         for (const std::string &setting : options.all("--set"))
@@ -235,81 +389,16 @@ namespace burstar::cli
         // the run ends within milliseconds of the limit (docs/results.md, "Time-limit overshoot").
         const ob::PlannerStatus status = setup.solve(ob::timedPlannerTerminationCondition(timeLimit));
         const bool solved = status == ob::PlannerStatus::EXACT_SOLUTION;
-        const auto *arastar = dynamic_cast<const ARAStarPlanner *>(planner.get());
 
-        std::ostringstream text;
-        JsonWriter json(text, 2);
-        json.beginObject();
-        json.member("planner", planner->getName());
-        json.member("status", status.asString());
-        json.member("solved", solved);
-        json.key("first_solution_time");
-        if (!solved)
-            json.null();
-        else if (arastar)
-            json.value(arastar->firstSolutionTime());
-        else
-            json.value(setup.getLastPlanComputationTime());
-        json.key("first_solution_expansions");
-        if (arastar && solved)
-            json.value(static_cast<unsigned long long>(arastar->firstSolutionExpansions()));
-        else
-            json.null();
-        json.key("final_expansions");
-        if (arastar)
-            json.value(static_cast<unsigned long long>(arastar->expansions()));
-        else
-            json.null();
-        json.key("final_epsilon");
-        if (arastar && solved)
-            json.value(arastar->currentEpsilon());
-        else
-            json.null();
-        // With the experience heuristic the first solution is the guide path; the search's own comes after it.
-        if (arastar)
-        {
-            json.member("guide_time", arastar->guidePathTime());
-            json.key("search_solution_time");
-            if (arastar->searchSolutionTime() >= 0.0)
-                json.value(arastar->searchSolutionTime());
-            else
-                json.null();
-            json.key("search_solution_expansions");
-            if (arastar->searchSolutionTime() >= 0.0)
-                json.value(static_cast<unsigned long long>(arastar->searchSolutionExpansions()));
-            else
-                json.null();
-        }
-        json.member("state_checks", static_cast<unsigned long long>(problem.checker->collisionChecks()));
-        json.member("distance_queries", static_cast<unsigned long long>(problem.checker->distanceQueries()));
-        // BurARAstar's successor counts: spine moves, their cells, the generalized layers.
-        if (const auto *bur = dynamic_cast<const BurARAstar *>(planner.get()); bur && bur->burPrimitives())
-        {
-            const BurPrimitives &burs = *bur->burPrimitives();
-            json.member("bur_spine_moves", static_cast<unsigned long long>(burs.spineMoves()));
-            json.member("bur_spine_cells", static_cast<unsigned long long>(burs.spineCells()));
-            json.member("bur_fallback_moves", static_cast<unsigned long long>(burs.fallbackMoves()));
-            json.member("bur_layer_evaluations", static_cast<unsigned long long>(burs.layerEvaluations()));
-            json.member("bur_layered_spines", static_cast<unsigned long long>(burs.layeredSpines()));
-            json.member("bur_layer_cells", static_cast<unsigned long long>(burs.layerCells()));
-        }
-        json.key("path_length");
-        if (solved)
-            json.value(setup.getSolutionPath().length());
-        else
-            json.null();
-        json.key("path").beginArray();
-        if (solved)
-            for (const ob::State *state : setup.getSolutionPath().getStates())
-                json.numbers(problem.checker->jointMap().toVector(state));
-        json.endArray();
-        json.endObject();
-
-        std::cout << text.str() << "\n";
+        const std::string text = planJson(*planner, setup, status, problem.checker->collisionChecks(),
+                                          problem.checker->distanceQueries(), [&](const ob::State *state) {
+                                              return problem.checker->jointMap().toVector(state);
+                                          });
+        std::cout << text << "\n";
         if (options.has("--json"))
         {
             std::ofstream file(options.get("--json"));
-            if (!(file << text.str() << "\n"))
+            if (!(file << text << "\n"))
                 throw InputError(options.get("--json"), "", "a writable file for --json");
         }
         if (options.has("--svg"))

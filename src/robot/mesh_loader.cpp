@@ -144,4 +144,50 @@ namespace burstar
                              "at least one triangle with three distinct corners (every triangle names one twice)");
         }
     }
+
+    Eigen::Vector3d omplAppVertexCentre(const std::string &path, const MeshFileOptions &options)
+    {
+        std::error_code ignored;
+        if (!std::filesystem::is_regular_file(path, ignored))
+            throw InputError(path, "", "cannot read file");
+        Assimp::Importer importer;
+        importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, !options.colladaUpAxisToY);
+        // OMPL.app's import flags (RigidBodyGeometry::addRobotMesh): the vertex list depends on them.
+        const aiScene *scene =
+            importer.ReadFile(path, aiProcess_GenNormals | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                        aiProcess_SortByPType | aiProcess_OptimizeGraph);
+        if (!scene || !scene->mRootNode)
+            throw InputError(path, "", std::string("a mesh file assimp can read (assimp: ") +
+                                           importer.GetErrorString() + ")");
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        std::size_t count = 0;
+        // Depth first with explicit transforms, as OMPL.app's extractVertices walks the node tree.
+        std::vector<std::pair<const aiNode *, Eigen::Matrix4d>> pending{
+            {scene->mRootNode, Eigen::Matrix4d::Identity()}};
+        while (!pending.empty())
+        {
+            const auto [node, parent] = pending.back();
+            pending.pop_back();
+            const Eigen::Matrix4d transform = parent * toEigen(node->mTransformation);
+            for (unsigned m = 0; m < node->mNumMeshes; ++m)
+            {
+                if (node->mMeshes[m] >= scene->mNumMeshes)
+                    throw InputError(path, std::string("node '") + node->mName.C_Str() + "'",
+                                     "mesh indices below " + std::to_string(scene->mNumMeshes));
+                const aiMesh &mesh = *scene->mMeshes[node->mMeshes[m]];
+                for (unsigned v = 0; v < mesh.mNumVertices; ++v)
+                {
+                    const aiVector3D &p = mesh.mVertices[v];
+                    const Eigen::Vector4d placed = transform * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
+                    sum += options.scale.cwiseProduct(placed.head<3>());
+                    ++count;
+                }
+            }
+            for (unsigned c = 0; c < node->mNumChildren; ++c)
+                pending.emplace_back(node->mChildren[c], transform);
+        }
+        if (count == 0 || !sum.allFinite())
+            throw InputError(path, "", "at least one finite vertex");
+        return sum / static_cast<double>(count);
+    }
 }  // namespace burstar

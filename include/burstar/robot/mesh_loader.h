@@ -26,4 +26,11 @@ namespace burstar
     /// Throws InputError naming path (and the vertex or face) when the file cannot be read, holds no triangle,
     /// has a non-finite vertex or a face index out of range.
     std::shared_ptr<const Mesh> loadMesh(const std::string &path, const MeshFileOptions &options = {});
+
+    /// The mean of the file's vertices as OMPL.app computes a robot's centre (scene::sceneCenter): assimp's
+    /// vertex list after its own clean-up (normals generated, triangulated, identical vertices joined, which
+    /// keeps a corner once per distinct normal), every mesh with its node transforms, in the frame of options
+    /// (scale, up axis). OMPL.app moves the robot so that this point is its body origin; it is not the mean
+    /// of Mesh::vertices(), which holds each corner once. Throws InputError as loadMesh does.
+    Eigen::Vector3d omplAppVertexCentre(const std::string &path, const MeshFileOptions &options = {});
 }  // namespace burstar

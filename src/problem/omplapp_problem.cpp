@@ -1,0 +1,516 @@
+#include "burstar/problem/omplapp_problem.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
+#include <ompl/base/objectives/MechanicalWorkOptimizationObjective.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+
+#include "burstar/error.h"
+#include "burstar/planner_registry.h"
+#include "burstar/robot/mesh_loader.h"
+
+namespace fs = std::filesystem;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace burstar
+{
+    namespace
+    {
+        std::string trim(const std::string &text)
+        {
+            const auto begin = text.find_first_not_of(" \t\r\n");
+            if (begin == std::string::npos)
+                return "";
+            const auto end = text.find_last_not_of(" \t\r\n");
+            return text.substr(begin, end - begin + 1);
+        }
+
+        std::string lower(std::string text)
+        {
+            std::transform(text.begin(), text.end(), text.begin(),
+                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+            return text;
+        }
+
+        struct Entry
+        {
+            std::string section;
+            std::string key;  ///< lower-cased, without the section
+            std::string value;
+            int line;
+
+            std::string qualified() const { return section + "." + key; }
+        };
+
+        // The INI layout boost::program_options reads (OMPL.app's reader): [section], key = value, '#' comments.
+        std::vector<Entry> entries(const std::string &text, const std::string &path)
+        {
+            std::vector<Entry> result;
+            std::istringstream lines(text);
+            std::string raw, section;
+            int number = 0;
+            while (std::getline(lines, raw))
+            {
+                ++number;
+                const std::string at = path + ":" + std::to_string(number);
+                const std::string line = trim(raw.substr(0, raw.find('#')));
+                if (line.empty() || line[0] == ';')
+                    continue;
+                if (line.front() == '[')
+                {
+                    if (line.back() != ']')
+                        throw InputError(at, "", "a section header '[name]', got '" + line + "'");
+                    section = lower(trim(line.substr(1, line.size() - 2)));
+                    if (section != "problem" && section != "benchmark" && section != "planner")
+                        throw InputError(at, "[" + section + "]", "a section of OMPL.app's format: [problem], "
+                                                                  "[benchmark] or [planner]");
+                    continue;
+                }
+                const auto equals = line.find('=');
+                if (equals == std::string::npos)
+                    throw InputError(at, "", "'key = value', got '" + line + "'");
+                Entry entry{section, lower(trim(line.substr(0, equals))), trim(line.substr(equals + 1)), number};
+                if (entry.key.empty())
+                    throw InputError(at, "", "a key before '='");
+                if (section.empty())
+                    throw InputError(at, entry.key, "the key inside a section ([problem], [benchmark], [planner])");
+                result.push_back(std::move(entry));
+            }
+            return result;
+        }
+
+        class Reader
+        {
+        public:
+            explicit Reader(const std::string &path) : path_(path) {}
+
+            std::string at(int line) const { return path_ + ":" + std::to_string(line); }
+
+            [[noreturn]] void fail(const Entry &entry, const std::string &expected) const
+            {
+                throw InputError(at(entry.line), entry.qualified(), expected);
+            }
+
+            double number(const Entry &entry) const
+            {
+                char *stop = nullptr;
+                errno = 0;
+                const double value = std::strtod(entry.value.c_str(), &stop);
+                if (entry.value.empty() || stop != entry.value.c_str() + entry.value.size() || errno == ERANGE ||
+                    !std::isfinite(value))
+                    fail(entry, "a finite number, got '" + entry.value + "'");
+                return value;
+            }
+
+            double positive(const Entry &entry) const
+            {
+                const double value = number(entry);
+                if (!(value > 0.0))
+                    fail(entry, "a number > 0, got '" + entry.value + "'");
+                return value;
+            }
+
+            unsigned count(const Entry &entry) const
+            {
+                const bool digits =
+                    !entry.value.empty() && std::all_of(entry.value.begin(), entry.value.end(),
+                                                        [](unsigned char c) { return std::isdigit(c); });
+                errno = 0;
+                const unsigned long value = digits ? std::strtoul(entry.value.c_str(), nullptr, 10) : 0;
+                if (!digits || errno == ERANGE || value < 1 || value > 100'000'000ul)
+                    fail(entry, "a whole number >= 1, got '" + entry.value + "'");
+                return static_cast<unsigned>(value);
+            }
+
+            bool boolean(const Entry &entry) const
+            {
+                const std::string value = lower(entry.value);
+                if (value == "1" || value == "true")
+                    return true;
+                if (value == "0" || value == "false")
+                    return false;
+                fail(entry, "1 or 0 (true or false), got '" + entry.value + "'");
+            }
+
+            // Mesh paths are relative to the config file, as OMPL.app looks for them beside it.
+            std::string meshPath(const Entry &entry) const
+            {
+                if (entry.value.empty())
+                    fail(entry, "a mesh file path (relative to the config file)");
+                fs::path file(entry.value);
+                if (file.is_relative())
+                    file = fs::absolute(fs::path(path_)).parent_path() / file;
+                file = file.lexically_normal();
+                std::error_code error;
+                if (fs::is_regular_file(file, error))
+                    return file.string();
+                fail(entry, "an existing mesh file; '" + file.string() + "' " +
+                                (fs::is_directory(file, error) ? "is a directory" : "does not exist"));
+            }
+
+        private:
+            const std::string &path_;
+        };
+
+        // OMPL.app's keys for the planners the registry spells differently; the rest match in any case.
+        const std::map<std::string, std::string> kOmplAppNames = {
+            {"kpiece", "KPIECE1"}, {"bkpiece", "BKPIECE1"}, {"lbkpiece", "LBKPIECE1"}, {"spars2", "SPARStwo"}};
+
+        void setPose(bool spatial, ob::State *state, const Eigen::Vector3d &position, double theta,
+                     const Eigen::Vector3d &axis)
+        {
+            if (!spatial)
+            {
+                auto *s = state->as<ob::SE2StateSpace::StateType>();
+                s->setXY(position.x(), position.y());
+                s->setYaw(theta);
+                return;
+            }
+            auto *s = state->as<ob::SE3StateSpace::StateType>();
+            s->setXYZ(position.x(), position.y(), position.z());
+            // OMPL's setAxisAngle normalizes the axis; a zero axis gives the identity.
+            s->rotation().setAxisAngle(axis.x(), axis.y(), axis.z(), theta);
+        }
+    }  // namespace
+
+    bool isOmplAppConfig(const std::string &text)
+    {
+        try
+        {
+            for (const Entry &entry : entries(text, ""))
+                if (entry.section == "problem" && entry.key == "world")
+                    return true;
+        }
+        catch (const InputError &)
+        {
+        }
+        return false;
+    }
+
+    std::string omplAppPlannerType(const std::string &key)
+    {
+        const auto renamed = kOmplAppNames.find(lower(key));
+        return renamed != kOmplAppNames.end() ? renamed->second : canonicalPlannerName(key);
+    }
+
+    OmplAppConfig loadOmplAppConfig(const std::string &path)
+    {
+        std::error_code error;
+        if (fs::is_directory(path, error))
+            throw InputError(path, "", "an OMPL.app problem file (this is a directory)");
+        std::ifstream in(path);
+        if (!in)
+            throw InputError(path, "", "a readable OMPL.app problem file");
+        std::stringstream text;
+        text << in.rdbuf();
+        return parseOmplAppConfig(text.str(), path);
+    }
+
+    OmplAppConfig parseOmplAppConfig(const std::string &text, const std::string &path)
+    {
+        const Reader reader(path);
+        OmplAppConfig config;
+        config.file = path;
+        std::map<std::string, Entry> problem;  // problem and benchmark keys, once each
+        for (const Entry &entry : entries(text, path))
+        {
+            if (entry.section != "planner")
+            {
+                const auto [previous, fresh] = problem.emplace(entry.qualified(), entry);
+                if (!fresh)
+                    reader.fail(entry, "the key only once (also on line " + std::to_string(previous->second.line) +
+                                           ")");
+                config.lines[entry.qualified()] = entry.line;
+                continue;
+            }
+            // OMPL.app's rule: "X =" adds an instance of X, "X.param = v" sets it on the last instance of X
+            // (making one when there is none).
+            const auto dot = entry.key.find('.');
+            const std::string plannerKey = entry.key.substr(0, dot);
+            auto last = std::find_if(config.planners.rbegin(), config.planners.rend(),
+                                     [&](const OmplAppPlanner &p) { return p.key == plannerKey; });
+            if (dot == std::string::npos || last == config.planners.rend())
+            {
+                config.planners.push_back({plannerKey, omplAppPlannerType(plannerKey), "", entry.line, {}});
+                last = config.planners.rbegin();
+            }
+            if (dot == std::string::npos)
+            {
+                if (!entry.value.empty())
+                    reader.fail(entry, "no value ('" + plannerKey + " =' adds an instance; set parameters with '" +
+                                           plannerKey + ".PARAMETER = VALUE')");
+                continue;
+            }
+            const std::string parameter = entry.key.substr(dot + 1);
+            if (parameter.empty() || entry.value.empty())
+                reader.fail(entry, "'" + plannerKey + ".PARAMETER = VALUE'");
+            if (parameter.compare(0, 8, "problem.") == 0)
+                reader.fail(entry, "no per-planner problem settings (OMPL.app's planner.X.problem.* context): "
+                                   "burstar runs every planner on the same problem");
+            if (parameter == "name")
+                last->name = entry.value;
+            else
+                last->parameters.emplace_back(parameter, entry.value, entry.line);
+        }
+
+        const auto has = [&](const std::string &key) { return problem.count("problem." + key) != 0; };
+        const auto get = [&](const std::string &key) -> const Entry & { return problem.at("problem." + key); };
+        const auto require = [&](const std::string &key, const std::string &what) -> const Entry & {
+            if (!has(key))
+                throw InputError(path, "problem." + key, "the key (" + what + ")");
+            return get(key);
+        };
+
+        for (const char *refused : {"control", "statespace", "turningradius"})
+            if (has(refused))
+                reader.fail(get(refused), std::string("a geometric rigid-body problem: burstar plans OMPL.app's "
+                                                      "SE(2) and SE(3) problems only, not control-based or car-like "
+                                                      "ones (problem.") +
+                                              refused + ")");
+
+        // OMPL.app's isSE2Problem / isSE3Problem: the 3D keys all present, or none of them.
+        static const char *const k3dKeys[] = {"start.z", "start.axis.x", "start.axis.y", "start.axis.z",
+                                             "goal.z",  "goal.axis.x",  "goal.axis.y",  "goal.axis.z"};
+        std::vector<std::string> present, missing;
+        for (const char *key : k3dKeys)
+            (has(key) ? present : missing).push_back(key);
+        if (!present.empty() && !missing.empty())
+        {
+            std::string names;
+            for (const std::string &key : missing)
+                names += (names.empty() ? "problem." : ", problem.") + key;
+            throw InputError(path, names,
+                             "the key, since problem." + present.front() +
+                                 " is given (OMPL.app reads an SE(3) problem only with start.z, start.axis.x/y/z, "
+                                 "goal.z and goal.axis.x/y/z all given, an SE(2) problem with none of them)");
+        }
+        config.spatial = missing.empty();
+
+        config.name = has("name") ? get("name").value : fs::path(path).stem().string();
+        const bool nameOk =
+            !config.name.empty() && std::all_of(config.name.begin(), config.name.end(), [](unsigned char c) {
+                return std::isalnum(c) || c == '_' || c == '-' || c == '.' || c == '+';
+            });
+        if (!nameOk)
+            throw InputError(has("name") ? reader.at(get("name").line) : path, "problem.name",
+                             "a name of letters, digits and _ - . + (the benchmark log reads it as one word), got '" +
+                                 config.name + "'");
+        config.robot = reader.meshPath(require("robot", "the robot's mesh file"));
+        config.world = reader.meshPath(require("world", "the environment's mesh file"));
+
+        const auto pose = [&](const std::string &which, Eigen::Vector3d &position, double &theta,
+                              Eigen::Vector3d &axis) {
+            position.x() = reader.number(require(which + ".x", "a number"));
+            position.y() = reader.number(require(which + ".y", "a number"));
+            theta = reader.number(require(which + ".theta", config.spatial ? "the angle about the axis, radians"
+                                                                            : "the yaw, radians"));
+            if (!config.spatial)
+                return;
+            position.z() = reader.number(get(which + ".z"));
+            axis = Eigen::Vector3d(reader.number(get(which + ".axis.x")), reader.number(get(which + ".axis.y")),
+                                   reader.number(get(which + ".axis.z")));
+        };
+        pose("start", config.startPosition, config.startTheta, config.startAxis);
+        pose("goal", config.goalPosition, config.goalTheta, config.goalAxis);
+
+        std::vector<std::string> volumeKeys;
+        for (const char *bound : {"min", "max"})
+            for (const char *axis : {"x", "y", "z"})
+                if (config.spatial || std::string(axis) != "z")
+                    volumeKeys.push_back(std::string("volume.") + bound + "." + axis);
+        const auto given = std::count_if(volumeKeys.begin(), volumeKeys.end(), has);
+        if (given > 0)
+        {
+            Eigen::Vector3d low = Eigen::Vector3d::Zero(), high = Eigen::Vector3d::Zero();
+            for (std::size_t i = 0; i < volumeKeys.size(); ++i)
+            {
+                const Entry &entry = require(volumeKeys[i], "a number: the volume is given by all its bounds or "
+                                                            "none (then the world's, as OMPL.app infers it)");
+                const std::size_t axis = i % (volumeKeys.size() / 2);
+                (i < volumeKeys.size() / 2 ? low : high)[axis] = reader.number(entry);
+            }
+            for (int axis = 0; axis < (config.spatial ? 3 : 2); ++axis)
+                if (!(low[axis] < high[axis]))
+                    reader.fail(get(volumeKeys[volumeKeys.size() / 2 + axis]),
+                                "a bound above volume.min's (" + std::to_string(low[axis]) + ")");
+            config.volumeMin = low;
+            config.volumeMax = high;
+        }
+        if (has("objective"))
+        {
+            // OMPL.app matches the objective's name by its beginning.
+            const std::string value = lower(get("objective").value);
+            for (const char *known : {"length", "max_min_clearance", "mechanical_work"})
+                if (value.compare(0, std::string(known).size(), known) == 0)
+                    config.objective = known;
+            if (config.objective.empty())
+                reader.fail(get("objective"), "length, max_min_clearance or mechanical_work, got '" +
+                                                  get("objective").value + "'");
+        }
+        if (has("objective.threshold"))
+            config.objectiveThreshold = reader.number(get("objective.threshold"));
+        if (has("threshold"))
+            config.goalThreshold = reader.positive(get("threshold"));
+
+        static const std::set<std::string> kProblemKeys = {
+            "name", "robot", "world", "objective", "objective.threshold", "threshold", "start.x", "start.y",
+            "start.z", "start.theta", "start.axis.x", "start.axis.y", "start.axis.z", "goal.x", "goal.y", "goal.z",
+            "goal.theta", "goal.axis.x", "goal.axis.y", "goal.axis.z", "volume.min.x", "volume.min.y",
+            "volume.min.z", "volume.max.x", "volume.max.y", "volume.max.z"};
+        for (const auto &[qualified, entry] : problem)
+        {
+            if (entry.section == "problem")
+            {
+                if (kProblemKeys.count(entry.key))
+                {
+                    if (!config.spatial && (entry.key == "volume.min.z" || entry.key == "volume.max.z"))
+                        reader.fail(entry, "no z bound in an SE(2) problem (the robot moves in the plane z = 0)");
+                    continue;
+                }
+                if (entry.key == "sampler" || entry.key == "solution_length")
+                    reader.fail(entry, "a key burstar reads (problem." + entry.key + " is not supported)");
+                // What OMPL.app does with any other [problem] key: a SpaceInformation parameter.
+                config.spaceParameters.emplace_back(entry.key, entry.value);
+                continue;
+            }
+            if (entry.key == "time_limit")
+                config.timeLimit = reader.positive(entry);
+            else if (entry.key == "mem_limit")
+                config.memoryLimit = reader.positive(entry);
+            else if (entry.key == "run_count")
+                config.runCount = reader.count(entry);
+            else if (entry.key == "simplify")
+                config.simplify = reader.boolean(entry);
+            else if (entry.key == "output" || entry.key == "save_paths")
+                reader.fail(entry, "no benchmark." + entry.key + " (burstar bench writes into --out DIR)");
+            else
+                reader.fail(entry, "a [benchmark] key OMPL.app reads: time_limit, mem_limit, run_count, simplify");
+        }
+        return config;
+    }
+
+    OmplAppProblem makeOmplAppProblem(OmplAppConfig config)
+    {
+        OmplAppProblem problem;
+        const auto at = [&](const std::string &key) {
+            const auto line = config.lines.find(key);
+            return line == config.lines.end() ? config.file : config.file + ":" + std::to_string(line->second);
+        };
+        // assimp's frame, in which OMPL.app's poses and volumes are given (COLLADA's up axis turned to +y).
+        MeshFileOptions meshOptions;
+        meshOptions.colladaUpAxisToY = true;
+        std::shared_ptr<const Mesh> robotFile;
+        try
+        {
+            robotFile = loadMesh(config.robot, meshOptions);
+            problem.robotCentre = omplAppVertexCentre(config.robot, meshOptions);
+            problem.world = loadMesh(config.world, meshOptions);
+        }
+        catch (const InputError &e)
+        {
+            const bool robot = e.file() == config.robot;
+            throw InputError(at(robot ? "problem.robot" : "problem.world"), robot ? "problem.robot" : "problem.world",
+                             std::string("a mesh file burstar can read: ") + e.what());
+        }
+        if (!config.spatial)
+            problem.robotCentre.z() = 0.0;  // OMPL.app's 2D robots keep their height
+        std::vector<Eigen::Vector3d> vertices = robotFile->vertices();
+        for (Eigen::Vector3d &v : vertices)
+            v -= problem.robotCentre;
+        problem.robot = std::make_shared<const Mesh>(std::move(vertices), robotFile->triangles());
+
+        Eigen::Vector3d low, high;
+        if (config.volumeMin)
+        {
+            low = *config.volumeMin;
+            high = *config.volumeMax;
+        }
+        else
+        {
+            // OMPL.app's inferEnvironmentBounds: the world's vertices' box, widened by its size on each side.
+            const Eigen::AlignedBox3d &box = problem.world->bounds();
+            low = box.min() - box.sizes();
+            high = box.max() + box.sizes();
+        }
+        const int translations = config.spatial ? 3 : 2;
+        ob::RealVectorBounds bounds(translations);
+        for (int i = 0; i < translations; ++i)
+        {
+            bounds.setLow(i, low[i]);
+            bounds.setHigh(i, high[i]);
+        }
+        ob::StateSpacePtr space;
+        if (config.spatial)
+        {
+            auto se3 = std::make_shared<ob::SE3StateSpace>();
+            se3->setBounds(bounds);
+            space = se3;
+        }
+        else
+        {
+            auto se2 = std::make_shared<ob::SE2StateSpace>();
+            se2->setBounds(bounds);
+            space = se2;
+        }
+        problem.setup = std::make_shared<og::SimpleSetup>(space);
+        const ob::SpaceInformationPtr &si = problem.setup->getSpaceInformation();
+        problem.checker = std::make_shared<RigidBodyChecker>(si, problem.robot, problem.world);
+        problem.setup->setStateValidityChecker(problem.checker);
+        // OMPL's default, which OMPL.app keeps: a motion is checked every 1% of the space's maximum extent.
+        si->setStateValidityCheckingResolution(0.01);
+        for (const auto &[key, value] : config.spaceParameters)
+        {
+            if (!si->params().hasParam(key))
+            {
+                std::vector<std::string> names;
+                si->params().getParamNames(names);
+                std::string known;
+                for (const std::string &name : names)
+                    known += (known.empty() ? "" : ", ") + name;
+                throw InputError(at("problem." + key), "problem." + key,
+                                 "a [problem] key of OMPL.app's format or a SpaceInformation parameter (" + known +
+                                     ")");
+            }
+            if (!si->params().setParam(key, value))
+                throw InputError(at("problem." + key), "problem." + key, "a valid value, got '" + value + "'");
+        }
+
+        ob::ScopedState<> start(space), goal(space);
+        setPose(config.spatial, start.get(), config.startPosition, config.startTheta, config.startAxis);
+        setPose(config.spatial, goal.get(), config.goalPosition, config.goalTheta, config.goalAxis);
+        problem.setup->setStartAndGoalStates(start, goal, config.goalThreshold);
+        if (!config.objective.empty())
+        {
+            ob::OptimizationObjectivePtr objective;
+            if (config.objective == "length")
+                objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+            else if (config.objective == "max_min_clearance")
+                objective = std::make_shared<ob::MaximizeMinClearanceObjective>(si);
+            else
+                objective = std::make_shared<ob::MechanicalWorkOptimizationObjective>(si);
+            if (config.objectiveThreshold)
+                objective->setCostThreshold(ob::Cost(*config.objectiveThreshold));
+            problem.setup->setOptimizationObjective(objective);
+        }
+        problem.config = std::move(config);
+        return problem;
+    }
+
+    OmplAppProblem loadOmplAppProblem(const std::string &path)
+    {
+        return makeOmplAppProblem(loadOmplAppConfig(path));
+    }
+}  // namespace burstar
