@@ -231,7 +231,8 @@ namespace burstar
     }
 
     GuideTree::Extend GuideTree::spineStep(Tree &tree, std::size_t node, const ClearanceReport &r,
-                                           const double *target, double limit, std::size_t &added)
+                                           const double *target, double limit, bool checkedInstead,
+                                           std::size_t &added)
     {
         difference(tree.node(node), target, delta_.data());
         const double length = std::sqrt(std::inner_product(delta_.begin(), delta_.end(), delta_.begin(), 0.0));
@@ -242,7 +243,7 @@ namespace burstar
         const double reach = std::min(length, limit);
         const double t = certificate_->reach(r, delta_.data());
         if (t * reach < minimumStep_ && t < 1.0)
-            return Extend::Trapped;
+            return checkedInstead ? checkedStep(tree, node, target, added) : Extend::Trapped;
         advance(tree.node(node), delta_.data(), std::min(t, 1.0), step_.data());
         added = addNode(tree, step_.data(), node, true);
         ++statistics_.spines;
@@ -261,12 +262,12 @@ namespace burstar
         // A bur: the first spine aims at the sample (the Voronoi bias of RRT's extension), the others at random
         // states; every target is brought within spineReach. One distance query certifies them all.
         ++statistics_.burCount;
-        Extend result = spineStep(tree, near, *r, target, options_.spineReach, added);
+        Extend result = spineStep(tree, near, *r, target, options_.spineReach, true, added);
         for (unsigned int s = 1; s < options_.spines; ++s)
         {
             sampleState(target_.data());
             std::size_t node = 0;
-            if (spineStep(tree, near, *r, target_.data(), options_.spineReach, node) != Extend::Trapped &&
+            if (spineStep(tree, near, *r, target_.data(), options_.spineReach, false, node) != Extend::Trapped &&
                 result == Extend::Trapped)
             {
                 added = node;
@@ -299,7 +300,8 @@ namespace burstar
         {
             const ClearanceReport *r = report(tree, node);
             const Extend result =
-                bursAt(r) ? spineStep(tree, node, *r, query_.data(), std::numeric_limits<double>::infinity(), reached)
+                bursAt(r) ? spineStep(tree, node, *r, query_.data(), std::numeric_limits<double>::infinity(), true,
+                                      reached)
                           : checkedStep(tree, node, query_.data(), reached);
             if (result != Extend::Advanced)
                 return result;

@@ -104,9 +104,12 @@ namespace burstar
         Extend checkedStep(Tree &tree, std::size_t near, const double *target, std::size_t &added);
         // Grows the tree towards target; added is the node the other tree should connect to.
         Extend grow(Tree &tree, const double *target, std::size_t &added);
-        // The spine from node towards target (brought within limit), as far as r certifies it.
+        // The spine from node towards target (brought within limit), as far as r certifies it. A spine shorter
+        // than one step of the motion validator is not taken: with checkedInstead the checked step towards target
+        // is taken in its place (where the clearance is above d_crit but too small for spines to gain anything,
+        // as in a narrow passage), else the spine is Trapped.
         Extend spineStep(Tree &tree, std::size_t node, const ClearanceReport &r, const double *target, double limit,
-                         std::size_t &added);
+                         bool checkedInstead, std::size_t &added);
         Extend connect(Tree &tree, const double *target, std::size_t &reached, const std::function<bool()> &stop);
         std::vector<std::vector<double>> join(const Tree &fromStart, std::size_t a, const Tree &fromGoal,
                                               std::size_t b);
