@@ -185,6 +185,7 @@ namespace burstar::bench
             config.memoryLimit = app.memoryLimit.value_or(config.memoryLimit);
             config.runCount = app.runCount.value_or(config.runCount);
             config.simplify = app.simplify.value_or(config.simplify);
+            config.ignoredKeys = app.ignoredKeys;
             for (const OmplAppPlanner &planner : app.planners)
             {
                 const std::string where = path + ":" + std::to_string(planner.line);

@@ -59,6 +59,8 @@ namespace burstar::bench
         /// OMPL.app planner keys burstar has no planner for (aps, cforest, ...): skipped, one line each saying
         /// where, for the caller to print.
         std::vector<std::string> skippedPlanners;
+        /// OMPL.app [benchmark] keys read but not acted on (OmplAppConfig::ignoredKeys).
+        std::vector<std::string> ignoredKeys;
 
         BenchmarkConfig();
     };

@@ -9,12 +9,16 @@ is the guide path) and seed = the run number, so that its runs differ as RRTConn
 defaults. Prints per problem the medians of the first-solution time, of the guide time, of the counts (state
 checks, distance queries) and of the raw path length, and the ratio of the median times.
 
+With --configs, OMPL.app problem files instead (`burstar plan --config`), each planned within its own
+[benchmark] time_limit, at most --time-cap seconds.
+
 usage: bench/race.py [--burstar build/burstar] [--problems paper,mbm] [--runs N] [--time T]
-                     [--bur-set KEY=VALUE ...] [--json FILE]
+                     [--configs FILE.cfg ...] [--time-cap S] [--bur-set KEY=VALUE ...] [--json FILE]
 """
 
 import argparse
 import json
+import re
 import statistics
 import subprocess
 import sys
@@ -49,8 +53,19 @@ def problems(kinds):
     return found
 
 
-def plan(args, problem, planner, extra):
-    command = [args.burstar, "plan"] + problem + ["--planner", planner, "--time", str(args.time)] + extra
+def omplapp_problems(files, cap):
+    """(name, plan arguments, seconds) of OMPL.app problem files: their own time limit, at most cap."""
+    found = []
+    for file in files:
+        text = Path(file).read_text()
+        limit = re.search(r"^\s*time_limit\s*=\s*([0-9.eE+-]+)", text, re.M)
+        seconds = min(float(limit.group(1)), cap) if limit else cap
+        found.append((Path(file).stem, ["--config", file], seconds))
+    return found
+
+
+def plan(args, problem, planner, extra, seconds):
+    command = [args.burstar, "plan"] + problem + ["--planner", planner, "--time", str(seconds)] + extra
     done = subprocess.run([str(c) for c in command], capture_output=True, text=True)
     try:
         d = json.loads(done.stdout)
@@ -71,6 +86,8 @@ def main():
     parser.add_argument("--problems", default="paper,mbm")
     parser.add_argument("--runs", type=int, default=21)
     parser.add_argument("--time", type=float, default=5.0, help="seconds per plan")
+    parser.add_argument("--configs", nargs="+", default=[], help="OMPL.app problem files instead of --problems")
+    parser.add_argument("--time-cap", type=float, default=60.0, help="at most this many seconds per --configs plan")
     parser.add_argument("--bur-set", action="append", default=[], help="another BurARAstar KEY=VALUE")
     parser.add_argument("--json", help="also write every run's JSON (without paths) to this file")
     args = parser.parse_args()
@@ -81,13 +98,15 @@ def main():
           "RRTConnect solved | first solution [ms] | checks | raw path | time ratio |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     ratios = []
-    for name, problem in problems(kinds):
+    chosen = (omplapp_problems(args.configs, args.time_cap) if args.configs else
+              [(name, problem, args.time) for name, problem in problems(kinds)])
+    for name, problem, seconds in chosen:
         runs = {"BurARAstar": [], "RRTConnect": []}
         for k in range(args.runs):
             order = ("BurARAstar", "RRTConnect") if k % 2 == 0 else ("RRTConnect", "BurARAstar")
             for planner in order:
                 extra = bur_extra + ["--set", "seed=%d" % (k + 1)] if planner == "BurARAstar" else []
-                runs[planner].append(plan(args, problem, planner, extra))
+                runs[planner].append(plan(args, problem, planner, extra, seconds))
         everything.append({"problem": name, "runs": runs})
         b, r = runs["BurARAstar"], runs["RRTConnect"]
         bt = median([1e3 * d["first_solution_time"] for d in b if d["solved"]])

@@ -203,7 +203,6 @@ TEST(OmplAppProblem, BadInputIsRefusedNamingTheFileTheKeyAndWhatWasExpected)
         {easy2d("threshold = -1\n"), "problem.threshold: a number > 0"},
         {easy2d("sampler = gaussian\n"), "problem.sampler"},
         {easy2d("start.x = 1\n"), "the key only once (also on line 5)"},
-        {easy2d("[benchmark]\noutput = here\n"), "benchmark.output"},
         {easy2d().replace(easy2d().find("start.x = -32.99"), 16, "start.x = far"),
          "T.cfg:5: problem.start.x: a finite number, got 'far'"},
         {easy2d().replace(easy2d().find("car2_planar_robot.dae"), 21, "nothere.dae"),
@@ -217,6 +216,11 @@ TEST(OmplAppProblem, BadInputIsRefusedNamingTheFileTheKeyAndWhatWasExpected)
         EXPECT_NE(message.find(c.says), std::string::npos) << "expected '" << c.says << "' in '" << message << "'";
         EXPECT_EQ(message.rfind(in2d(), 0), 0u) << message;
     }
+    // OMPL.app's output keys are read and said to be ignored (as in Twistycooler.cfg), not refused.
+    const OmplAppConfig saving = parseOmplAppConfig(easy2d("[benchmark]\nsave_paths=shortest\n"), in2d());
+    ASSERT_EQ(saving.ignoredKeys.size(), 1u);
+    EXPECT_NE(saving.ignoredKeys[0].find("T.cfg:16: benchmark.save_paths: ignored"), std::string::npos)
+        << saving.ignoredKeys[0] << "\n";
     // A [problem] key OMPL.app gives to the SpaceInformation: accepted when it is
     // one of its parameters.
     const burstar::OmplAppProblem fraction =

@@ -259,6 +259,8 @@ namespace burstar::cli
             // they run unchanged.
             for (const std::string &skipped : config.skippedPlanners)
                 std::cerr << "burstar bench: " << skipped << "\n";
+            for (const std::string &ignored : config.ignoredKeys)
+                std::cerr << "burstar bench: " << ignored << "\n";
             auto experiment = std::make_unique<bench::Experiment>(std::move(config), robotLoadOptions(packagePaths));
             const std::string log = bench::logFilePath(experiment->config(), options);
             const auto [owner, fresh] = logOwner.emplace(log, file);

@@ -395,7 +395,9 @@ namespace burstar
             else if (entry.key == "simplify")
                 config.simplify = reader.boolean(entry);
             else if (entry.key == "output" || entry.key == "save_paths")
-                reader.fail(entry, "no benchmark." + entry.key + " (burstar bench writes into --out DIR)");
+                config.ignoredKeys.push_back(config.file + ":" + std::to_string(entry.line) + ": benchmark." +
+                                             entry.key + ": ignored (burstar bench writes its log, database and "
+                                             "report into --out DIR and keeps no paths)");
             else
                 reader.fail(entry, "a [benchmark] key OMPL.app reads: time_limit, mem_limit, run_count, simplify");
         }
