@@ -70,7 +70,11 @@ def plan(args, problem, planner, extra, seconds):
     try:
         d = json.loads(done.stdout)
     except json.JSONDecodeError:
-        sys.exit("race: burstar plan gave no JSON (exit %d): %s" % (done.returncode, done.stderr.strip()))
+        # A problem burstar refuses counts as unsolved, said on stderr; the race goes on.
+        print("race: %s: burstar plan gave no JSON (exit %d): %s" % (planner, done.returncode,
+                                                                     done.stderr.strip()), file=sys.stderr)
+        return {"solved": False, "error": done.stderr.strip(), "first_solution_time": None, "guide_time": None,
+                "state_checks": None, "distance_queries": None, "path_length": None}
     d.pop("path", None)
     return d
 
@@ -117,7 +121,7 @@ def main():
         cell = lambda v, f: "-" if v is None else f % v
         print("| %s | %d/%d | %s | %s | %s | %s | %s | %d/%d | %s | %s | %s | %s |" % (
             name, sum(d["solved"] for d in b), len(b), cell(bt, "%.2f"),
-            cell(median([1e3 * d["guide_time"] for d in b]), "%.2f"),
+            cell(median([1e3 * d["guide_time"] for d in b if d.get("guide_time") is not None]), "%.2f"),
             cell(median([d["state_checks"] for d in b]), "%.0f"),
             cell(median([d["distance_queries"] for d in b]), "%.0f"),
             cell(median([d["path_length"] for d in b if d["solved"]]), "%.2f"),

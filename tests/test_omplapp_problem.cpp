@@ -10,6 +10,7 @@
 #include <fcl/narrowphase/collision.h>
 #include <gtest/gtest.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/samplers/BridgeTestValidStateSampler.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
@@ -201,7 +202,7 @@ TEST(OmplAppProblem, BadInputIsRefusedNamingTheFileTheKeyAndWhatWasExpected)
         {easy2d("volume.min.z = 0\n"), "no z bound in an SE(2) problem"},
         {easy2d("", "volume.max.y"), "problem.volume.max.y: the key"},
         {easy2d("threshold = -1\n"), "problem.threshold: a number > 0"},
-        {easy2d("sampler = gaussian\n"), "problem.sampler"},
+        {easy2d("sampler = clever\n"), "problem.sampler: uniform, gaussian, obstacle_based"},
         {easy2d("start.x = 1\n"), "the key only once (also on line 5)"},
         {easy2d().replace(easy2d().find("start.x = -32.99"), 16, "start.x = far"),
          "T.cfg:5: problem.start.x: a finite number, got 'far'"},
@@ -216,6 +217,13 @@ TEST(OmplAppProblem, BadInputIsRefusedNamingTheFileTheKeyAndWhatWasExpected)
         EXPECT_NE(message.find(c.says), std::string::npos) << "expected '" << c.says << "' in '" << message << "'";
         EXPECT_EQ(message.rfind(in2d(), 0), 0u) << message;
     }
+    // OMPL.app's valid state sampler reaches the SpaceInformation.
+    const burstar::OmplAppProblem bridged =
+        burstar::makeOmplAppProblem(parseOmplAppConfig(easy2d("sampler=bridge_test\n"), in2d()));
+    EXPECT_EQ(bridged.config.sampler, "bridge_test");
+    EXPECT_NE(dynamic_cast<ob::BridgeTestValidStateSampler *>(
+                  bridged.setup->getSpaceInformation()->allocValidStateSampler().get()),
+              nullptr);
     // OMPL.app's output keys are read and said to be ignored (as in Twistycooler.cfg), not refused.
     const OmplAppConfig saving = parseOmplAppConfig(easy2d("[benchmark]\nsave_paths=shortest\n"), in2d());
     ASSERT_EQ(saving.ignoredKeys.size(), 1u);

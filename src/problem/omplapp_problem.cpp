@@ -10,6 +10,11 @@
 #include <set>
 #include <sstream>
 
+#include <ompl/base/samplers/BridgeTestValidStateSampler.h>
+#include <ompl/base/samplers/GaussianValidStateSampler.h>
+#include <ompl/base/samplers/MaximizeClearanceValidStateSampler.h>
+#include <ompl/base/samplers/ObstacleBasedValidStateSampler.h>
+#include <ompl/base/samplers/UniformValidStateSampler.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
 #include <ompl/base/objectives/MechanicalWorkOptimizationObjective.h>
@@ -380,7 +385,18 @@ namespace burstar
                         reader.fail(entry, "no z bound in an SE(2) problem (the robot moves in the plane z = 0)");
                     continue;
                 }
-                if (entry.key == "sampler" || entry.key == "solution_length")
+                if (entry.key == "sampler")
+                {
+                    // OMPL.app's valid state samplers (CFGBenchmark::allocValidStateSampler).
+                    static const char *const kSamplers[] = {"uniform", "gaussian", "obstacle_based",
+                                                            "max_clearance", "bridge_test"};
+                    if (std::find(std::begin(kSamplers), std::end(kSamplers), entry.value) == std::end(kSamplers))
+                        reader.fail(entry, "uniform, gaussian, obstacle_based, max_clearance or bridge_test, got '" +
+                                               entry.value + "'");
+                    config.sampler = entry.value;
+                    continue;
+                }
+                if (entry.key == "solution_length")
                     reader.fail(entry, "a key burstar reads (problem." + entry.key + " is not supported)");
                 // What OMPL.app does with any other [problem] key: a SpaceInformation parameter.
                 config.spaceParameters.emplace_back(entry.key, entry.value);
@@ -473,6 +489,24 @@ namespace burstar
         problem.setup->setStateValidityChecker(problem.checker);
         // OMPL's default, which OMPL.app keeps: a motion is checked every 1% of the space's maximum extent.
         si->setStateValidityCheckingResolution(0.01);
+        // The valid state sampler the sampling-based planners draw from; burstar's own planners do not sample.
+        if (!config.sampler.empty())
+        {
+            const std::string type = config.sampler;
+            si->setValidStateSamplerAllocator(
+                [type](const ob::SpaceInformation *information) -> ob::ValidStateSamplerPtr
+                {
+                    if (type == "gaussian")
+                        return std::make_shared<ob::GaussianValidStateSampler>(information);
+                    if (type == "obstacle_based")
+                        return std::make_shared<ob::ObstacleBasedValidStateSampler>(information);
+                    if (type == "max_clearance")
+                        return std::make_shared<ob::MaximizeClearanceValidStateSampler>(information);
+                    if (type == "bridge_test")
+                        return std::make_shared<ob::BridgeTestValidStateSampler>(information);
+                    return std::make_shared<ob::UniformValidStateSampler>(information);
+                });
+        }
         for (const auto &[key, value] : config.spaceParameters)
         {
             if (!si->params().hasParam(key))

@@ -51,6 +51,9 @@ namespace burstar
         /// Other [problem] keys, which OMPL.app hands to the SpaceInformation's parameters
         /// (longest_valid_segment_fraction, ...); checked when the problem is made.
         std::vector<std::pair<std::string, std::string>> spaceParameters;
+        /// problem.sampler: OMPL.app's valid state sampler (uniform, gaussian, obstacle_based, max_clearance,
+        /// bridge_test), set on the SpaceInformation; empty: OMPL's default.
+        std::string sampler;
         /// [benchmark] keys of OMPL.app's that burstar reads but does not act on (output, save_paths): one line
         /// each, naming file, line and key, for burstar bench to say.
         std::vector<std::string> ignoredKeys;
