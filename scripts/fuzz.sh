@@ -42,7 +42,7 @@ done < <(find "${roots[@]}" -name 'request*.yaml' -print0)
 n=0
 while IFS= read -r -d '' file; do
   n=$((n + 1)); cp "$file" "$seeds/bench_config/cfg$n"
-done < <(find configs/benchmarks -name '*.cfg' -print0)
+done < <(find configs/benchmarks fuzz/seeds -name '*.cfg' -print0)
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
