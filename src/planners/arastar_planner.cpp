@@ -76,7 +76,7 @@ namespace burstar
         declareParam<double>("experience_weight", this, &ARAStarPlanner::setExperienceWeight,
                              &ARAStarPlanner::getExperienceWeight, "1.:0.5:10.");
         declareParam<double>("guide_time", this, &ARAStarPlanner::setGuideTime, &ARAStarPlanner::getGuideTime,
-                             "0.1:0.1:10.");
+                             "0.1:0.1:600.");
         planner_params::declareTrueFalse(
             *this, "publish_guide", [this](bool enabled) { setPublishGuide(enabled); },
             [this] { return getPublishGuide(); });
@@ -184,7 +184,8 @@ namespace burstar
     void ARAStarPlanner::setGuideTime(double seconds)
     {
         if (!(seconds > 0.0))
-            throw ompl::Exception(getName() + ": guide_time: expected seconds > 0, got " + toString(seconds));
+            throw ompl::Exception(getName() + ": guide_time: expected seconds > 0 (inf: until the solve stops), got " +
+                                  toString(seconds));
         guideTimeLimit_ = seconds;
     }
 

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -264,7 +265,7 @@ namespace burstar
         bool publishGuide_{true};
         double experienceWeight_{5.0};
         unsigned int seed_{1};
-        double guideTimeLimit_{5.0};
+        double guideTimeLimit_{std::numeric_limits<double>::infinity()};  ///< guide_time; inf: until the solve stops
         double guideTime_{0.0};
         std::size_t guideWaypoints_{0};
         double experienceWeightUsed_{0.0};  ///< ε_E of the last guide, raised from experienceWeight_ if needed
