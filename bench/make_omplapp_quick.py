@@ -7,8 +7,7 @@ The [problem] section is OMPL.app's, unchanged but for the mesh paths (relative 
 objective: any path satisfies its threshold, so the optimizing planners stop at their first solution, and the ARA*
 planners stop at theirs (repair_time = 0). OMPL.app's scenes are in their own units (tens to hundreds): the
 lattice's position spacing is translation_step's default (2% of the volume's largest extent) and d_crit is 0.5
-units, and the guide may use the whole time limit (guide_time; its default, 5 s, leaves the rest to the lattice
-search, which cannot cross OMPL.app's larger SE(3) scenes). Problems OMPL.app plans with controls (BugTrap_dcar, Maze_kcar) are left out: burstar refuses them.
+units. Problems OMPL.app plans with controls (BugTrap_dcar, Maze_kcar) are left out: burstar refuses them.
     /usr/bin/python3 bench/make_omplapp_quick.py [--only NAME,NAME...]
 """
 
@@ -38,10 +37,8 @@ lazyprm =
 burarastar =
 burarastar.d_crit = 0.5
 burarastar.repair_time = 0
-burarastar.guide_time = {time}
 latticearastar =
 latticearastar.repair_time = 0
-latticearastar.guide_time = {time}
 """
 
 
