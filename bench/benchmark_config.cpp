@@ -14,6 +14,7 @@
 #include "burstar/error.h"
 #include "burstar/planner_registry.h"
 #include "burstar/problem/omplapp_problem.h"
+#include "burstar/scene/ini_file.h"
 
 namespace fs = boost::filesystem;
 
@@ -23,154 +24,7 @@ namespace burstar::bench
     {
         constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
-        std::string trim(const std::string &text)
-        {
-            const auto begin = text.find_first_not_of(" \t\r\n");
-            if (begin == std::string::npos)
-                return "";
-            const auto end = text.find_last_not_of(" \t\r\n");
-            return text.substr(begin, end - begin + 1);
-        }
-
-        std::string lower(std::string text)
-        {
-            std::transform(text.begin(), text.end(), text.begin(),
-                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-            return text;
-        }
-
-        // One "key = value" line of the file.
-        struct Entry
-        {
-            std::string section;
-            std::string key;  ///< lower-cased, without the section
-            std::string value;
-            int line;
-
-            std::string qualifiedKey() const
-            {
-                return section + "." + key;
-            }
-        };
-
-        class Reader
-        {
-        public:
-            explicit Reader(std::string path) : path_(std::move(path))
-            {
-            }
-
-            [[noreturn]] void fail(const Entry &entry, const std::string &expected) const
-            {
-                throw InputError(at(entry.line), entry.qualifiedKey(), expected);
-            }
-
-            std::string at(int line) const
-            {
-                return path_ + ":" + std::to_string(line);
-            }
-
-            // Splits the text into entries; sections and syntax are checked here, keys by the caller.
-            std::vector<Entry> entries(const std::string &text) const
-            {
-                static const char *const kSections[] = {"problem", "benchmark", "planner"};
-                std::vector<Entry> result;
-                std::istringstream lines(text);
-                std::string raw;
-                std::string section;
-                int number = 0;
-                while (std::getline(lines, raw))
-                {
-                    ++number;
-                    // '#' starts a comment anywhere, as in boost::program_options, which OMPL.app reads with.
-                    std::string line = trim(raw.substr(0, raw.find('#')));
-                    if (line.empty() || line[0] == ';')
-                        continue;
-                    if (line.front() == '[')
-                    {
-                        if (line.back() != ']')
-                            throw InputError(at(number), "", "a section header '[name]', got '" + line + "'");
-                        section = lower(trim(line.substr(1, line.size() - 2)));
-                        if (std::find(std::begin(kSections), std::end(kSections), section) == std::end(kSections))
-                            throw InputError(at(number), "[" + section + "]",
-                                             "a known section: [problem], [benchmark] or [planner]");
-                        continue;
-                    }
-                    const auto equals = line.find('=');
-                    if (equals == std::string::npos)
-                        throw InputError(at(number), "", "'key = value', got '" + line + "'");
-                    Entry entry{section, lower(trim(line.substr(0, equals))), trim(line.substr(equals + 1)),
-                                number};
-                    if (entry.key.empty())
-                        throw InputError(at(number), "", "a key before '='");
-                    if (section.empty())
-                        throw InputError(at(number), entry.key,
-                                         "the key inside a section ([problem], [benchmark] or [planner])");
-                    result.push_back(std::move(entry));
-                }
-                return result;
-            }
-
-            double positive(const Entry &entry, bool allowZero = false) const
-            {
-                char *stop = nullptr;
-                errno = 0;
-                const double value = std::strtod(entry.value.c_str(), &stop);
-                const bool parsed = !entry.value.empty() && stop == entry.value.c_str() + entry.value.size() &&
-                                    errno != ERANGE && std::isfinite(value);
-                if (!parsed || value < 0.0 || (!allowZero && value == 0.0))
-                    fail(entry, std::string("a finite number ") + (allowZero ? ">= 0" : "> 0") + ", got '" +
-                                    entry.value + "'");
-                return value;
-            }
-
-            unsigned count(const Entry &entry, unsigned minimum) const
-            {
-                const bool digits = !entry.value.empty() &&
-                                    std::all_of(entry.value.begin(), entry.value.end(),
-                                                [](unsigned char c) { return std::isdigit(c); });
-                errno = 0;
-                const unsigned long value = digits ? std::strtoul(entry.value.c_str(), nullptr, 10) : 0;
-                if (!digits || errno == ERANGE || value < minimum || value > 100'000'000ul)
-                    fail(entry, "a whole number >= " + std::to_string(minimum) + ", got '" + entry.value + "'");
-                return static_cast<unsigned>(value);
-            }
-
-            bool boolean(const Entry &entry) const
-            {
-                const std::string value = lower(entry.value);
-                if (value == "1" || value == "true" || value == "yes" || value == "on")
-                    return true;
-                if (value == "0" || value == "false" || value == "no" || value == "off")
-                    return false;
-                fail(entry, "true or false (1/0, yes/no, on/off), got '" + entry.value + "'");
-            }
-
-            // Paths in the file are relative to the file, so that a config can be run from anywhere.
-            std::string path(const Entry &entry) const
-            {
-                if (entry.value.empty())
-                    fail(entry, "a file path (relative to the config file)");
-                fs::path file(entry.value);
-                if (file.is_relative())
-                    file = fs::absolute(fs::path(path_)).parent_path() / file;
-                file = file.lexically_normal();
-                // The error-code overload: the throwing one aborts the tool on a name too long for the system.
-                boost::system::error_code error;
-                const fs::file_status status = fs::status(file, error);
-                if (fs::is_regular_file(status))
-                    return file.string();
-                std::string problem = "does not exist";
-                if (fs::is_directory(status))
-                    problem = "is a directory";
-                else if (error && error != boost::system::errc::no_such_file_or_directory)
-                    problem = "cannot be read (" + error.message() + ")";
-                fail(entry, "an existing file; '" + file.string() + "' " + problem);
-            }
-
-        private:
-            std::string path_;
-        };
+        using Entry = IniFile::Entry;
 
         // An OMPL.app problem file as a benchmark config: its [benchmark] values (burstar's defaults where
         // absent) and the planners burstar has.
@@ -221,24 +75,15 @@ namespace burstar::bench
 
     BenchmarkConfig loadBenchmarkConfig(const std::string &path)
     {
-        // An ifstream opens a directory without complaint and reads nothing: a wrong path would look like an
-        // empty config.
-        boost::system::error_code error;
-        if (fs::is_directory(path, error))
-            throw InputError(path, "", "a readable benchmark config file (this is a directory)");
-        std::ifstream in(path);
-        if (!in)
-            throw InputError(path, "", "a readable benchmark config file");
-        std::stringstream text;
-        text << in.rdbuf();
-        return parseBenchmarkConfig(text.str(), path);
+        return parseBenchmarkConfig(IniFile::readText(path, "benchmark config file"), path);
     }
 
     BenchmarkConfig parseBenchmarkConfig(const std::string &text, const std::string &path)
     {
         if (isOmplAppConfig(text))
             return fromOmplApp(text, path);
-        const Reader reader(path);
+        const IniFile reader(path, {"problem", "benchmark", "planner"},
+                             "a known section: [problem], [benchmark] or [planner]");
         BenchmarkConfig config;
         config.file = path;
 
@@ -262,13 +107,13 @@ namespace burstar::bench
                     config.name = entry.value;
                 }
                 else if (entry.key == "robot")
-                    config.robot = reader.path(entry);
+                    config.robot = reader.existingFile(entry);
                 else if (entry.key == "srdf")
-                    config.srdf = entry.value.empty() ? "" : reader.path(entry);
+                    config.srdf = entry.value.empty() ? "" : reader.existingFile(entry);
                 else if (entry.key == "scene")
-                    config.scene = reader.path(entry);
+                    config.scene = reader.existingFile(entry);
                 else if (entry.key == "request")
-                    config.request = reader.path(entry);
+                    config.request = reader.existingFile(entry);
                 else if (entry.key == "edge_resolution")
                     config.edgeResolution = reader.positive(entry);
                 else if (entry.key == "dof")
@@ -306,7 +151,7 @@ namespace burstar::bench
                 {
                     std::string known;
                     for (const std::string &name : plannerNames())
-                        known += (known.empty() ? "" : ", ") + lower(name);
+                        known += (known.empty() ? "" : ", ") + IniFile::lowerCase(name);
                     reader.fail(entry, "a known planner (" + known + "), not '" + plannerKey + "'");
                 }
                 // OMPL.app's rule: "X =" adds an instance, "X.param = v" sets it on the last instance of X and

@@ -201,7 +201,7 @@ TEST(OmplAppProblem, BadInputIsRefusedNamingTheFileTheKeyAndWhatWasExpected)
         {easy2d("objective = speed\n"), "problem.objective: length, max_min_clearance or mechanical_work"},
         {easy2d("volume.min.z = 0\n"), "no z bound in an SE(2) problem"},
         {easy2d("", "volume.max.y"), "problem.volume.max.y: the key"},
-        {easy2d("threshold = -1\n"), "problem.threshold: a number > 0"},
+        {easy2d("threshold = -1\n"), "problem.threshold: a finite number > 0"},
         {easy2d("sampler = clever\n"), "problem.sampler: uniform, gaussian, obstacle_based"},
         {easy2d("start.x = 1\n"), "the key only once (also on line 5)"},
         {easy2d().replace(easy2d().find("start.x = -32.99"), 16, "start.x = far"),

@@ -25,6 +25,7 @@
 #include "burstar/error.h"
 #include "burstar/planner_registry.h"
 #include "burstar/robot/mesh_loader.h"
+#include "burstar/scene/ini_file.h"
 
 namespace fs = std::filesystem;
 namespace ob = ompl::base;
@@ -34,141 +35,13 @@ namespace burstar
 {
     namespace
     {
-        std::string trim(const std::string &text)
+        using Entry = IniFile::Entry;
+
+        IniFile omplAppFile(const std::string &path)
         {
-            const auto begin = text.find_first_not_of(" \t\r\n");
-            if (begin == std::string::npos)
-                return "";
-            const auto end = text.find_last_not_of(" \t\r\n");
-            return text.substr(begin, end - begin + 1);
+            return IniFile(path, {"problem", "benchmark", "planner"},
+                           "a section of OMPL.app's format: [problem], [benchmark] or [planner]");
         }
-
-        std::string lower(std::string text)
-        {
-            std::transform(text.begin(), text.end(), text.begin(),
-                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-            return text;
-        }
-
-        struct Entry
-        {
-            std::string section;
-            std::string key;  ///< lower-cased, without the section
-            std::string value;
-            int line;
-
-            std::string qualified() const { return section + "." + key; }
-        };
-
-        // The INI layout boost::program_options reads (OMPL.app's reader): [section], key = value, '#' comments.
-        std::vector<Entry> entries(const std::string &text, const std::string &path)
-        {
-            std::vector<Entry> result;
-            std::istringstream lines(text);
-            std::string raw, section;
-            int number = 0;
-            while (std::getline(lines, raw))
-            {
-                ++number;
-                const std::string at = path + ":" + std::to_string(number);
-                const std::string line = trim(raw.substr(0, raw.find('#')));
-                if (line.empty() || line[0] == ';')
-                    continue;
-                if (line.front() == '[')
-                {
-                    if (line.back() != ']')
-                        throw InputError(at, "", "a section header '[name]', got '" + line + "'");
-                    section = lower(trim(line.substr(1, line.size() - 2)));
-                    if (section != "problem" && section != "benchmark" && section != "planner")
-                        throw InputError(at, "[" + section + "]", "a section of OMPL.app's format: [problem], "
-                                                                  "[benchmark] or [planner]");
-                    continue;
-                }
-                const auto equals = line.find('=');
-                if (equals == std::string::npos)
-                    throw InputError(at, "", "'key = value', got '" + line + "'");
-                Entry entry{section, lower(trim(line.substr(0, equals))), trim(line.substr(equals + 1)), number};
-                if (entry.key.empty())
-                    throw InputError(at, "", "a key before '='");
-                if (section.empty())
-                    throw InputError(at, entry.key, "the key inside a section ([problem], [benchmark], [planner])");
-                result.push_back(std::move(entry));
-            }
-            return result;
-        }
-
-        class Reader
-        {
-        public:
-            explicit Reader(const std::string &path) : path_(path) {}
-
-            std::string at(int line) const { return path_ + ":" + std::to_string(line); }
-
-            [[noreturn]] void fail(const Entry &entry, const std::string &expected) const
-            {
-                throw InputError(at(entry.line), entry.qualified(), expected);
-            }
-
-            double number(const Entry &entry) const
-            {
-                char *stop = nullptr;
-                errno = 0;
-                const double value = std::strtod(entry.value.c_str(), &stop);
-                if (entry.value.empty() || stop != entry.value.c_str() + entry.value.size() || errno == ERANGE ||
-                    !std::isfinite(value))
-                    fail(entry, "a finite number, got '" + entry.value + "'");
-                return value;
-            }
-
-            double positive(const Entry &entry) const
-            {
-                const double value = number(entry);
-                if (!(value > 0.0))
-                    fail(entry, "a number > 0, got '" + entry.value + "'");
-                return value;
-            }
-
-            unsigned count(const Entry &entry) const
-            {
-                const bool digits =
-                    !entry.value.empty() && std::all_of(entry.value.begin(), entry.value.end(),
-                                                        [](unsigned char c) { return std::isdigit(c); });
-                errno = 0;
-                const unsigned long value = digits ? std::strtoul(entry.value.c_str(), nullptr, 10) : 0;
-                if (!digits || errno == ERANGE || value < 1 || value > 100'000'000ul)
-                    fail(entry, "a whole number >= 1, got '" + entry.value + "'");
-                return static_cast<unsigned>(value);
-            }
-
-            bool boolean(const Entry &entry) const
-            {
-                const std::string value = lower(entry.value);
-                if (value == "1" || value == "true")
-                    return true;
-                if (value == "0" || value == "false")
-                    return false;
-                fail(entry, "1 or 0 (true or false), got '" + entry.value + "'");
-            }
-
-            // Mesh paths are relative to the config file, as OMPL.app looks for them beside it.
-            std::string meshPath(const Entry &entry) const
-            {
-                if (entry.value.empty())
-                    fail(entry, "a mesh file path (relative to the config file)");
-                fs::path file(entry.value);
-                if (file.is_relative())
-                    file = fs::absolute(fs::path(path_)).parent_path() / file;
-                file = file.lexically_normal();
-                std::error_code error;
-                if (fs::is_regular_file(file, error))
-                    return file.string();
-                fail(entry, "an existing mesh file; '" + file.string() + "' " +
-                                (fs::is_directory(file, error) ? "is a directory" : "does not exist"));
-            }
-
-        private:
-            const std::string &path_;
-        };
 
         // OMPL.app's keys for the planners the registry spells differently; the rest match in any case.
         const std::map<std::string, std::string> kOmplAppNames = {
@@ -195,7 +68,7 @@ namespace burstar
     {
         try
         {
-            for (const Entry &entry : entries(text, ""))
+            for (const Entry &entry : omplAppFile("").entries(text))
                 if (entry.section == "problem" && entry.key == "world")
                     return true;
         }
@@ -207,38 +80,30 @@ namespace burstar
 
     std::string omplAppPlannerType(const std::string &key)
     {
-        const auto renamed = kOmplAppNames.find(lower(key));
+        const auto renamed = kOmplAppNames.find(IniFile::lowerCase(key));
         return renamed != kOmplAppNames.end() ? renamed->second : canonicalPlannerName(key);
     }
 
     OmplAppConfig loadOmplAppConfig(const std::string &path)
     {
-        std::error_code error;
-        if (fs::is_directory(path, error))
-            throw InputError(path, "", "an OMPL.app problem file (this is a directory)");
-        std::ifstream in(path);
-        if (!in)
-            throw InputError(path, "", "a readable OMPL.app problem file");
-        std::stringstream text;
-        text << in.rdbuf();
-        return parseOmplAppConfig(text.str(), path);
+        return parseOmplAppConfig(IniFile::readText(path, "OMPL.app problem file"), path);
     }
 
     OmplAppConfig parseOmplAppConfig(const std::string &text, const std::string &path)
     {
-        const Reader reader(path);
+        const IniFile reader = omplAppFile(path);
         OmplAppConfig config;
         config.file = path;
         std::map<std::string, Entry> problem;  // problem and benchmark keys, once each
-        for (const Entry &entry : entries(text, path))
+        for (const Entry &entry : reader.entries(text))
         {
             if (entry.section != "planner")
             {
-                const auto [previous, fresh] = problem.emplace(entry.qualified(), entry);
+                const auto [previous, fresh] = problem.emplace(entry.qualifiedKey(), entry);
                 if (!fresh)
                     reader.fail(entry, "the key only once (also on line " + std::to_string(previous->second.line) +
                                            ")");
-                config.lines[entry.qualified()] = entry.line;
+                config.lines[entry.qualifiedKey()] = entry.line;
                 continue;
             }
             // OMPL.app's rule: "X =" adds an instance of X, "X.param = v" sets it on the last instance of X
@@ -313,8 +178,8 @@ namespace burstar
             throw InputError(has("name") ? reader.at(get("name").line) : path, "problem.name",
                              "a name of letters, digits and _ - . + (the benchmark log reads it as one word), got '" +
                                  config.name + "'");
-        config.robot = reader.meshPath(require("robot", "the robot's mesh file"));
-        config.world = reader.meshPath(require("world", "the environment's mesh file"));
+        config.robot = reader.existingFile(require("robot", "the robot's mesh file"), "mesh file");
+        config.world = reader.existingFile(require("world", "the environment's mesh file"), "mesh file");
 
         const auto pose = [&](const std::string &which, Eigen::Vector3d &position, double &theta,
                               Eigen::Vector3d &axis) {
@@ -357,7 +222,7 @@ namespace burstar
         if (has("objective"))
         {
             // OMPL.app matches the objective's name by its beginning.
-            const std::string value = lower(get("objective").value);
+            const std::string value = IniFile::lowerCase(get("objective").value);
             for (const char *known : {"length", "max_min_clearance", "mechanical_work"})
                 if (value.compare(0, std::string(known).size(), known) == 0)
                     config.objective = known;
@@ -407,7 +272,7 @@ namespace burstar
             else if (entry.key == "mem_limit")
                 config.memoryLimit = reader.positive(entry);
             else if (entry.key == "run_count")
-                config.runCount = reader.count(entry);
+                config.runCount = reader.count(entry, 1);
             else if (entry.key == "simplify")
                 config.simplify = reader.boolean(entry);
             else if (entry.key == "output" || entry.key == "save_paths")
