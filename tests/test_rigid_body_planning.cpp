@@ -372,7 +372,7 @@ TEST_F(RigidBodyPlanning, TranslationStepSetsThePositionSpacing)
     const Problem p = throughTheWall(se3Space(), false);
     auto planner = burstar::allocatePlanner("LatticeARAstar", p.si);
     planner->params().setParam("heuristic", "joint");
-    planner->params().setParam("translation_step", "0.125");
+    planner->params().setParam("translation_step", "0.1");
     planner->setProblemDefinition(p.pdef);
     bool accepted = true;
     try
@@ -384,8 +384,9 @@ TEST_F(RigidBodyPlanning, TranslationStepSetsThePositionSpacing)
         accepted = false;
     }
     EXPECT_FALSE(accepted);
-    EXPECT_EQ(planner->params().getParam("translation_step")->getValue(), "0.125");
-    ASSERT_EQ(planner->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(planner->params().getParam("translation_step")->getValue(), "0.1");
+    // A generous limit: the run stops at its first solution (the objective's threshold), under sanitizers too.
+    ASSERT_EQ(planner->solve(300.0), ob::PlannerStatus::EXACT_SOLUTION);
     burstar::JointVectorMap map(p.si->getStateSpace());
     const auto &path = *p.pdef->getSolutionPath()->as<og::PathGeometric>();
     ASSERT_GE(path.getStateCount(), 3u);
@@ -395,7 +396,7 @@ TEST_F(RigidBodyPlanning, TranslationStepSetsThePositionSpacing)
         const auto a = map.toVector(path.getState(i)), b = map.toVector(path.getState(i + 1));
         for (std::size_t j = 0; j < 3; ++j)
         {
-            const double cells = (b[j] - a[j]) / 0.125;
+            const double cells = (b[j] - a[j]) / 0.1;
             EXPECT_NEAR(cells, std::round(cells), 1e-6) << "waypoint " << i << " dimension " << j;
         }
     }
