@@ -442,10 +442,25 @@ TEST_F(OmplAppCli, AProblemFileWithItsOwnMeshesPlansThroughThePlannersAndTheComm
             ASSERT_FALSE(boxesTouch(pose, spatial)) << pose.translation().transpose();
         }
 
-        const std::string json = (dir_ / "wall.json").string();
+        const std::string json = (dir_ / "wall.json").string(), svg = (dir_ / "wall.svg").string();
         const burstar_test::CliResult result = burstar_test::runCliIn(
-            dir_.string(), {"plan", "--config", cfg, "--planner", "BurARAstar", "--time", "30", "--json", json}, 120.0);
+            dir_.string(),
+            {"plan", "--config", cfg, "--planner", "BurARAstar", "--time", "30", "--json", json, "--svg", svg}, 120.0);
+        if (spatial)
+        {
+            // The top view is for SE(2) problems: an SE(3) one is refused before planning, naming the file.
+            EXPECT_EQ(result.exitCode, 1) << result.err;
+            EXPECT_NE(result.err.find("wall.cfg: --svg: an SE(2) problem"), std::string::npos) << result.err;
+            continue;
+        }
         ASSERT_EQ(result.exitCode, 0) << result.err;
         EXPECT_NE(burstar_test::readWholeFile(json).find("\"solved\": true"), std::string::npos);
+        // The world's 24 triangles, the robot's 12 at each of the 10 poses (minus those seen edge-on), the path.
+        const std::string picture = burstar_test::readWholeFile(svg);
+        std::size_t polygons = 0;
+        for (auto at = picture.find("<polygon"); at != std::string::npos; at = picture.find("<polygon", at + 1))
+            ++polygons;
+        EXPECT_GE(polygons, 12u + 10u * 2u) << picture.substr(0, 400);
+        EXPECT_NE(picture.find("<polyline"), std::string::npos);
     }
 }

@@ -20,6 +20,7 @@
 #include "endpoint_check.h"
 #include "json.h"
 #include "options.h"
+#include "rigid_body_svg.h"
 #include "svg_plot.h"
 
 namespace ob = ompl::base;
@@ -34,7 +35,7 @@ namespace burstar::cli
             "                    [--planner NAME] [--set KEY=VALUE ...] [--time SECONDS] [--json FILE]\n"
             "                    [--svg FILE] [--package-path DIR[:DIR...]]\n"
             "       burstar plan --config PROBLEM.cfg [--planner NAME] [--set KEY=VALUE ...] [--time SECONDS]\n"
-            "                    [--json FILE]\n"
+            "                    [--json FILE] [--svg FILE]\n"
             "\n"
             "Solves one planning problem and prints a JSON object:\n"
             "  {\"planner\", \"status\", \"solved\", \"first_solution_time\", \"first_solution_expansions\",\n"
@@ -293,7 +294,7 @@ namespace burstar::cli
         // plan --config: an OMPL.app problem file, a rigid body in SE(2) or SE(3).
         int runPlanConfig(const Options &options)
         {
-            for (const char *other : {"--robot", "--srdf", "--scene", "--request", "--package-path", "--svg"})
+            for (const char *other : {"--robot", "--srdf", "--scene", "--request", "--package-path"})
                 if (options.has(other))
                     throw UsageError(std::string("--config names the whole problem: no ") + other + " with it");
             for (const std::string &setting : options.all("--set"))
@@ -302,6 +303,9 @@ namespace burstar::cli
             const double timeLimit = timeLimitOf(options, kDefaultTime);
 
             OmplAppProblem problem = loadOmplAppProblem(options.get("--config"));
+            if (options.has("--svg") && problem.config.spatial)
+                throw InputError(problem.config.file, "--svg",
+                                 "an SE(2) problem: the top view is drawn for 2D problems only");
             og::SimpleSetup &setup = *problem.setup;
             const ob::PlannerPtr planner = allocatePlanner(options.get("--planner", "BurARAstar"),
                                                            setup.getSpaceInformation());
@@ -327,6 +331,25 @@ namespace burstar::cli
                                                   return values;
                                               });
             writeJson(options, text);
+            if (options.has("--svg"))
+            {
+                std::vector<std::vector<double>> path;
+                if (status == ob::PlannerStatus::EXACT_SOLUTION)
+                    for (const ob::State *state : setup.getSolutionPath().getStates())
+                    {
+                        std::vector<double> values;
+                        space->copyToReals(values, state);
+                        path.push_back(values);
+                    }
+                const std::vector<std::string> header{
+                    "burstar " BURSTAR_VERSION " plan --config " + problem.config.file + " --planner " +
+                        planner->getName(),
+                    problem.config.name + ": " + status.asString() + ", top view (x right, y up); robot at start "
+                                                                     "(green), goal (red) and along the path"};
+                std::ofstream file(options.get("--svg"));
+                if (!(file << renderRigidBodySvg(problem, path, header)))
+                    throw InputError(options.get("--svg"), "", "a writable file for --svg");
+            }
             return status == ob::PlannerStatus::EXACT_SOLUTION ? kExitOk : kExitNoSolution;
         }
     }  // namespace
