@@ -554,6 +554,10 @@ def main(argv):
         if name in plot_files:
             write("![%s](plots/%s)" % (name, plot_files[name]))
             write("")
+        # burstar bench draws OMPL.app's SE(2) problems from above (one extra BurARAstar run).
+        if (plot_dir / ("%s_topview.svg" % name)).exists():
+            write("![%s from above](plots/%s_topview.svg)" % (name, name))
+            write("")
         if progress_files.get(name):
             write("![%s anytime history](plots/%s)" % (name, progress_files[name]))
             write("")

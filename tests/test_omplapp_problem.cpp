@@ -462,5 +462,13 @@ TEST_F(OmplAppCli, AProblemFileWithItsOwnMeshesPlansThroughThePlannersAndTheComm
             ++polygons;
         EXPECT_GE(polygons, 12u + 10u * 2u) << picture.substr(0, 400);
         EXPECT_NE(picture.find("<polyline"), std::string::npos);
+        // burstar bench on the same file: its report shows the problem from above too.
+        const burstar_test::CliResult bench =
+            burstar_test::runCliIn(dir_.string(), {"bench", cfg, "--runs", "1", "--out", "bench"}, 300.0);
+        ASSERT_EQ(bench.exitCode, 0) << bench.err;
+        EXPECT_NE(burstar_test::readWholeFile((dir_ / "bench" / "plots" / "Wall_topview.svg").string()).find("<svg"),
+                  std::string::npos);
+        EXPECT_NE(burstar_test::readWholeFile((dir_ / "bench" / "report.md").string()).find("plots/Wall_topview.svg"),
+                  std::string::npos);
     }
 }

@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
@@ -21,8 +22,11 @@
 #include "benchmark_config.h"
 #include "benchmark_runner.h"
 #include "burstar/error.h"
+#include "burstar/planner_registry.h"
+#include "burstar/problem/omplapp_problem.h"
 #include "commands.h"
 #include "options.h"
+#include "rigid_body_svg.h"
 
 namespace fs = boost::filesystem;
 
@@ -178,6 +182,46 @@ namespace burstar::cli
                 return kExitToolFailed;
             }
             return kExitOk;
+        }
+
+        // OMPL.app's SE(2) problems get a top view for the report: one more BurARAstar run (its defaults, stopping
+        // at the first solution, within the experiment's time limit), apart from the benchmark's runs, whose
+        // paths OMPL's Benchmark does not keep. Drawn as plots/NAME_topview.svg, which report.py shows.
+        void drawTopViews(const std::vector<std::unique_ptr<bench::Experiment>> &experiments,
+                          const std::string &outputDir)
+        {
+            for (const auto &experiment : experiments)
+            {
+                const bench::BenchmarkConfig &config = experiment->config();
+                if (!config.omplApp)
+                    continue;
+                OmplAppProblem problem = loadOmplAppProblem(config.file);
+                if (problem.config.spatial)
+                    continue;
+                const ompl::base::PlannerPtr planner =
+                    allocatePlanner("BurARAstar", problem.setup->getSpaceInformation());
+                planner->params().setParam("repair_time", "0");
+                problem.setup->setPlanner(planner);
+                const ompl::base::PlannerStatus status = problem.setup->solve(config.timeLimit);
+                std::vector<std::vector<double>> path;
+                if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
+                    for (const ompl::base::State *state : problem.setup->getSolutionPath().getStates())
+                    {
+                        std::vector<double> values;
+                        problem.setup->getStateSpace()->copyToReals(values, state);
+                        path.push_back(values);
+                    }
+                const std::vector<std::string> header{
+                    config.name + ": one BurARAstar run (defaults, repair_time 0) apart from the benchmark's: " +
+                        status.asString(),
+                    "top view (x right, y up); robot at start (green), goal (red) and along the path"};
+                const fs::path file = fs::path(outputDir) / "plots" / (config.name + "_topview.svg");
+                boost::system::error_code error;
+                fs::create_directories(file.parent_path(), error);
+                std::ofstream out(file.string());
+                if (!(out << renderRigidBodySvg(problem, path, header)))
+                    std::cerr << "burstar bench: could not write " << file.string() << "\n";
+            }
         }
     }  // namespace
 
@@ -344,6 +388,8 @@ namespace burstar::cli
         std::cerr << "burstar bench: database " << database << "\n";
         if (report)
         {
+            if (!summary.interrupted)
+                drawTopViews(experiments, options.outputDir);
             if (writeReport(options.outputDir) != kExitOk)
                 return kExitToolFailed;
             std::cerr << "burstar bench: report " << (fs::path(options.outputDir) / "report.md").string() << "\n";
