@@ -15,6 +15,7 @@
 #include "burstar/problem/euler_angles.h"
 #include "burstar/problem/joint_vector.h"
 #include "mesh_files.h"
+#include "rigid_spaces.h"
 #include "spine_check.h"
 
 namespace ob = ompl::base;
@@ -65,22 +66,12 @@ namespace
 
     ob::SpaceInformationPtr se2Space(double half = 5.0)
     {
-        auto space = std::make_shared<ob::SE2StateSpace>();
-        ob::RealVectorBounds bounds(2);
-        bounds.setLow(-half);
-        bounds.setHigh(half);
-        space->setBounds(bounds);
-        return std::make_shared<ob::SpaceInformation>(space);
+        return std::make_shared<ob::SpaceInformation>(burstar_test::cubeBoundedSpace<ob::SE2StateSpace>(half));
     }
 
     ob::SpaceInformationPtr se3Space(double half = 5.0)
     {
-        auto space = std::make_shared<ob::SE3StateSpace>();
-        ob::RealVectorBounds bounds(3);
-        bounds.setLow(-half);
-        bounds.setHigh(half);
-        space->setBounds(bounds);
-        return std::make_shared<ob::SpaceInformation>(space);
+        return std::make_shared<ob::SpaceInformation>(burstar_test::cubeBoundedSpace<ob::SE3StateSpace>(half));
     }
 
     // Sets an SE3 state from [x, y, z, yaw, pitch, roll].

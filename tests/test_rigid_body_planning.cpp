@@ -23,6 +23,7 @@
 #include "burstar/planners/bur_arastar.h"
 #include "burstar/problem/euler_angles.h"
 #include "burstar/problem/joint_vector.h"
+#include "rigid_spaces.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -145,25 +146,8 @@ namespace
         return balls;
     }
 
-    ob::StateSpacePtr se2Space()
-    {
-        auto space = std::make_shared<ob::SE2StateSpace>();
-        ob::RealVectorBounds bounds(2);
-        bounds.setLow(-2.0);
-        bounds.setHigh(2.0);
-        space->setBounds(bounds);
-        return space;
-    }
-
-    ob::StateSpacePtr se3Space()
-    {
-        auto space = std::make_shared<ob::SE3StateSpace>();
-        ob::RealVectorBounds bounds(3);
-        bounds.setLow(-2.0);
-        bounds.setHigh(2.0);
-        space->setBounds(bounds);
-        return space;
-    }
+    ob::StateSpacePtr se2Space() { return burstar_test::cubeBoundedSpace<ob::SE2StateSpace>(2.0); }
+    ob::StateSpacePtr se3Space() { return burstar_test::cubeBoundedSpace<ob::SE3StateSpace>(2.0); }
 
     struct Problem
     {

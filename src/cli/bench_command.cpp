@@ -16,6 +16,8 @@
 #include <vector>
 
 #include <boost/filesystem.hpp>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -185,32 +187,30 @@ namespace burstar::cli
         }
 
         // OMPL.app's SE(2) problems get a top view for the report: one more BurARAstar run (its defaults, stopping
-        // at the first solution, within the experiment's time limit), apart from the benchmark's runs, whose
-        // paths OMPL's Benchmark does not keep. Drawn as plots/NAME_topview.svg, which report.py shows.
+        // at the first solution, within the experiment's time limit) on the experiment's own problem, apart from
+        // the benchmark's runs, whose paths OMPL's Benchmark does not keep. Drawn as plots/NAME_topview.svg, which
+        // report.py shows.
         void drawTopViews(const std::vector<std::unique_ptr<bench::Experiment>> &experiments,
                           const std::string &outputDir)
         {
             for (const auto &experiment : experiments)
             {
                 const bench::BenchmarkConfig &config = experiment->config();
-                if (!config.omplApp)
+                if (!config.omplApp || experiment->rigidProblem().config.spatial)
                     continue;
-                OmplAppProblem problem = loadOmplAppProblem(config.file);
-                if (problem.config.spatial)
-                    continue;
-                const ompl::base::PlannerPtr planner =
-                    allocatePlanner("BurARAstar", problem.setup->getSpaceInformation());
+                const OmplAppProblem &problem = experiment->rigidProblem();
+                const ompl::base::SpaceInformationPtr &si = problem.setup->getSpaceInformation();
+                // A problem definition of its own: the benchmark's keeps its objective and its last run's paths.
+                auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+                pdef->addStartState(problem.setup->getProblemDefinition()->getStartState(0));
+                pdef->setGoal(problem.setup->getGoal());
+                const ompl::base::PlannerPtr planner = allocatePlanner("BurARAstar", si);
                 planner->params().setParam("repair_time", "0");
-                problem.setup->setPlanner(planner);
-                const ompl::base::PlannerStatus status = problem.setup->solve(config.timeLimit);
-                std::vector<std::vector<double>> path;
-                if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
-                    for (const ompl::base::State *state : problem.setup->getSolutionPath().getStates())
-                    {
-                        std::vector<double> values;
-                        problem.setup->getStateSpace()->copyToReals(values, state);
-                        path.push_back(values);
-                    }
+                planner->setProblemDefinition(pdef);
+                const ompl::base::PlannerStatus status = planner->solve(config.timeLimit);
+                const auto *path = status == ompl::base::PlannerStatus::EXACT_SOLUTION ?
+                                       pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>() :
+                                       nullptr;
                 const std::vector<std::string> header{
                     config.name + ": one BurARAstar run (defaults, repair_time 0) apart from the benchmark's: " +
                         status.asString(),

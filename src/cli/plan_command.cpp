@@ -191,17 +191,16 @@ namespace burstar::cli
                 throw InputError(file, "", "a writable file for --svg");
         }
         // The JSON object of one run (see the usage text); values gives a path state's numbers.
-        std::string planJson(const ob::Planner &plannerRef, og::SimpleSetup &setup, const ob::PlannerStatus &status,
+        std::string planJson(const ob::Planner &planner, og::SimpleSetup &setup, const ob::PlannerStatus &status,
                              std::size_t collisionChecks, std::size_t distanceQueries,
                              const std::function<std::vector<double>(const ob::State *)> &values)
         {
-            const ob::Planner *planner = &plannerRef;
             const bool solved = status == ob::PlannerStatus::EXACT_SOLUTION;
-            const auto *arastar = dynamic_cast<const ARAStarPlanner *>(planner);
+            const auto *arastar = dynamic_cast<const ARAStarPlanner *>(&planner);
             std::ostringstream text;
             JsonWriter json(text, 2);
             json.beginObject();
-            json.member("planner", planner->getName());
+            json.member("planner", planner.getName());
             json.member("status", status.asString());
             json.member("solved", solved);
             json.key("first_solution_time");
@@ -244,7 +243,7 @@ namespace burstar::cli
             json.member("state_checks", static_cast<unsigned long long>(collisionChecks));
             json.member("distance_queries", static_cast<unsigned long long>(distanceQueries));
             // BurARAstar's successor counts: spine moves, their cells, the generalized layers.
-            if (const auto *bur = dynamic_cast<const BurARAstar *>(planner); bur && bur->burPrimitives())
+            if (const auto *bur = dynamic_cast<const BurARAstar *>(&planner); bur && bur->burPrimitives())
             {
                 const BurPrimitives &burs = *bur->burPrimitives();
                 json.member("bur_spine_moves", static_cast<unsigned long long>(burs.spineMoves()));
@@ -266,7 +265,7 @@ namespace burstar::cli
             json.endArray();
             json.endObject();
 
-    return text.str();
+            return text.str();
         }
 
         double timeLimitOf(const Options &options, double fallback)
@@ -333,14 +332,8 @@ namespace burstar::cli
             writeJson(options, text);
             if (options.has("--svg"))
             {
-                std::vector<std::vector<double>> path;
-                if (status == ob::PlannerStatus::EXACT_SOLUTION)
-                    for (const ob::State *state : setup.getSolutionPath().getStates())
-                    {
-                        std::vector<double> values;
-                        space->copyToReals(values, state);
-                        path.push_back(values);
-                    }
+                const og::PathGeometric *path =
+                    status == ob::PlannerStatus::EXACT_SOLUTION ? &setup.getSolutionPath() : nullptr;
                 const std::vector<std::string> header{
                     "burstar " BURSTAR_VERSION " plan --config " + problem.config.file + " --planner " +
                         planner->getName(),
@@ -417,13 +410,7 @@ namespace burstar::cli
                                           problem.checker->distanceQueries(), [&](const ob::State *state) {
                                               return problem.checker->jointMap().toVector(state);
                                           });
-        std::cout << text << "\n";
-        if (options.has("--json"))
-        {
-            std::ofstream file(options.get("--json"));
-            if (!(file << text << "\n"))
-                throw InputError(options.get("--json"), "", "a writable file for --json");
-        }
+        writeJson(options, text);
         if (options.has("--svg"))
             writePicture(options.get("--svg"), problem, options, *planner, status.asString(), timeLimit);
         return solved ? kExitOk : kExitNoSolution;

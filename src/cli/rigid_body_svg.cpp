@@ -5,11 +5,12 @@
 #include <sstream>
 
 #include <Eigen/Geometry>
-#include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
 
 namespace ob = ompl::base;
+namespace og = ompl::geometric;
 
 namespace burstar::cli
 {
@@ -33,7 +34,7 @@ namespace burstar::cli
         }
     }  // namespace
 
-    std::string renderRigidBodySvg(const OmplAppProblem &problem, const std::vector<std::vector<double>> &path,
+    std::string renderRigidBodySvg(const OmplAppProblem &problem, const og::PathGeometric *path,
                                    const std::vector<std::string> &header)
     {
         const auto *space = problem.setup->getStateSpace()->as<ob::SE2StateSpace>();
@@ -65,10 +66,11 @@ namespace burstar::cli
             }
             svg << "</g>\n";
         };
-        const auto poseOf = [](const std::vector<double> &q) {
+        const auto poseOf = [](const ob::State *state) {
+            const auto *s = state->as<ob::SE2StateSpace::StateType>();
             Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-            pose.translation() = Eigen::Vector3d(q[0], q[1], 0.0);
-            pose.linear() = Eigen::AngleAxisd(q[2], Eigen::Vector3d::UnitZ()).toRotationMatrix();
+            pose.translation() = Eigen::Vector3d(s->getX(), s->getY(), 0.0);
+            pose.linear() = Eigen::AngleAxisd(s->getYaw(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
             return pose;
         };
 
@@ -82,57 +84,32 @@ namespace burstar::cli
             << scale * (y1 - y0) << "\" fill=\"none\" stroke=\"#888\"/>\n";
         triangles(*problem.world, Eigen::Isometry3d::Identity(), "fill:#555;stroke:none");
 
-        // The path as OMPL interpolates it, and the robot at evenly spaced points of it (start and goal included).
-        std::vector<std::vector<double>> dense;
-        if (path.size() >= 2)
-        {
-            ob::ScopedState<ob::SE2StateSpace> a(problem.setup->getStateSpace()), b(a), s(a);
-            std::vector<double> lengths{0.0};
-            for (std::size_t i = 0; i + 1 < path.size(); ++i)
-            {
-                a[0] = path[i][0], a[1] = path[i][1], a[2] = path[i][2];
-                b[0] = path[i + 1][0], b[1] = path[i + 1][1], b[2] = path[i + 1][2];
-                lengths.push_back(lengths.back() + space->distance(a.get(), b.get()));
-            }
-            for (std::size_t k = 0; k <= kPathSamples; ++k)
-            {
-                const double at = lengths.back() * static_cast<double>(k) / kPathSamples;
-                std::size_t i = 0;
-                while (i + 2 < lengths.size() && lengths[i + 1] < at)
-                    ++i;
-                const double span = lengths[i + 1] - lengths[i];
-                a[0] = path[i][0], a[1] = path[i][1], a[2] = path[i][2];
-                b[0] = path[i + 1][0], b[1] = path[i + 1][1], b[2] = path[i + 1][2];
-                space->interpolate(a.get(), b.get(), span > 0.0 ? (at - lengths[i]) / span : 0.0, s.get());
-                dense.push_back({s->getX(), s->getY(), s->getYaw()});
-            }
-        }
-        if (dense.empty())  // no solution: the robot at start and goal
+        // The path as OMPL interpolates it, and the robot at evenly spaced points of it (start and goal included);
+        // without a solution, the robot at start and goal.
+        if (!path || path->getStateCount() < 2)
         {
             const ob::ProblemDefinitionPtr &pdef = problem.setup->getProblemDefinition();
-            for (const ob::State *state : {pdef->getStartState(0), problem.setup->getGoal()
-                                                                         ->as<ob::GoalState>()
-                                                                         ->getState()})
-            {
-                const auto *s = state->as<ob::SE2StateSpace::StateType>();
-                const std::vector<double> q{s->getX(), s->getY(), s->getYaw()};
-                triangles(*problem.robot, poseOf(q), "fill:#999;fill-opacity:0.8;stroke:none");
-            }
+            for (const ob::State *state :
+                 {pdef->getStartState(0), problem.setup->getGoal()->as<ob::GoalState>()->getState()})
+                triangles(*problem.robot, poseOf(state), "fill:#999;fill-opacity:0.8;stroke:none");
+            svg << "</svg>\n";
+            return svg.str();
         }
-        for (std::size_t g = 0; g < kGhosts && !dense.empty(); ++g)
+        og::PathGeometric dense(*path);
+        dense.interpolate(kPathSamples);
+        const std::size_t last = dense.getStateCount() - 1;
+        for (std::size_t g = 0; g < kGhosts; ++g)
+            triangles(*problem.robot, poseOf(dense.getState(g * last / (kGhosts - 1))),
+                      g == 0              ? "fill:#2a7;fill-opacity:0.8;stroke:none" :
+                      g + 1 == kGhosts ? "fill:#c33;fill-opacity:0.8;stroke:none" :
+                                         "fill:#36c;fill-opacity:0.35;stroke:none");
+        svg << "<polyline fill=\"none\" stroke=\"#f90\" stroke-width=\"2\" points=\"";
+        for (const ob::State *state : dense.getStates())
         {
-            const std::size_t k = g * (dense.size() - 1) / (kGhosts - 1);
-            triangles(*problem.robot, poseOf(dense[k]), g == 0 ? "fill:#2a7;fill-opacity:0.8;stroke:none" :
-                                                        g + 1 == kGhosts ? "fill:#c33;fill-opacity:0.8;stroke:none" :
-                                                                           "fill:#36c;fill-opacity:0.35;stroke:none");
+            const auto *s = state->as<ob::SE2StateSpace::StateType>();
+            svg << point(Eigen::Vector3d(s->getX(), s->getY(), 0.0)) << " ";
         }
-        if (!dense.empty())
-        {
-            svg << "<polyline fill=\"none\" stroke=\"#f90\" stroke-width=\"2\" points=\"";
-            for (const auto &q : dense)
-                svg << point(Eigen::Vector3d(q[0], q[1], 0.0)) << " ";
-            svg << "\"/>\n";
-        }
+        svg << "\"/>\n";
         svg << "</svg>\n";
         return svg.str();
     }

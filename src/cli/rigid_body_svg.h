@@ -6,12 +6,14 @@
 #include <string>
 #include <vector>
 
+#include <ompl/geometric/PathGeometric.h>
+
 #include "burstar/problem/omplapp_problem.h"
 
 namespace burstar::cli
 {
-    /// path: the solution's states as [x, y, yaw], start to goal (empty without a solution); interpolated along
-    /// OMPL's SE(2) interpolation for the drawing. header: text lines on top.
-    std::string renderRigidBodySvg(const OmplAppProblem &problem, const std::vector<std::vector<double>> &path,
+    /// path: the solution on problem's SE(2) space, or null without one (then the robot is drawn at start and
+    /// goal); drawn as OMPL interpolates it. header: text lines on top.
+    std::string renderRigidBodySvg(const OmplAppProblem &problem, const ompl::geometric::PathGeometric *path,
                                    const std::vector<std::string> &header);
 }  // namespace burstar::cli

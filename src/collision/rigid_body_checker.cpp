@@ -2,10 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <typeinfo>
 
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/distance.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
@@ -13,6 +10,7 @@
 
 #include "burstar/collision/fcl_geometry.h"
 #include "burstar/problem/euler_angles.h"
+#include "fcl_pairs.h"
 
 namespace ob = ompl::base;
 
@@ -53,6 +51,7 @@ namespace burstar
         worldModel_ = fclGeometry(Shape::triangleMesh(world_));
         const double worldSize = world_->bounds().diagonal().norm();
         margin_ = options.margin >= 0.0 ? options.margin : 1e-9 * worldSize;
+        contactCheckBelow_ = kContactCheck * worldSize;
         for (const Eigen::Vector3d &v : robot_->vertices())
         {
             planarRadius_ = std::max(planarRadius_, std::hypot(v.x(), v.y()));
@@ -94,26 +93,19 @@ namespace burstar
 
     bool RigidBodyChecker::contact(const Eigen::Isometry3d &pose) const
     {
-        const fcl::CollisionRequestd request(1, false);
-        fcl::CollisionResultd result;
-        return fcl::collide(robotModel_.get(), pose, worldModel_.get(), Eigen::Isometry3d::Identity(), request,
-                            result) > 0;
+        return fclContact(*robotModel_, pose, *worldModel_, Eigen::Isometry3d::Identity());
     }
 
     double RigidBodyChecker::distance(const Eigen::Isometry3d &pose, bool &inContact) const
     {
-        // rel_err = abs_err = 0: no pruning approximation, every candidate triangle pair is measured.
-        const fcl::DistanceRequestd request(false, false, 0.0, 0.0);
-        fcl::DistanceResultd result;
-        fcl::distance(robotModel_.get(), pose, worldModel_.get(), Eigen::Isometry3d::Identity(), request, result);
-        double d = std::max(result.min_distance, 0.0);
-        inContact = false;
-        if (d < kContactCheck * world_->bounds().diagonal().norm() && contact(pose))
-        {
-            inContact = true;
-            d = 0.0;
-        }
-        return d;
+        // Surfaces only, as OMPL.app sees them (no containment test): fclDistance, not solidDistance. Its
+        // tolerance is GJK's, which mesh-mesh pairs do not use: every candidate triangle pair is measured.
+        constexpr double kUnusedGjkTolerance = 1e-9;
+        Eigen::Vector3d onRobot, onWorld;
+        const double d = fclDistance(*robotModel_, pose, *worldModel_, Eigen::Isometry3d::Identity(),
+                                     kUnusedGjkTolerance, onRobot, onWorld);
+        inContact = d < contactCheckBelow_ && contact(pose);
+        return inContact ? 0.0 : d;
     }
 
     bool RigidBodyChecker::isValid(const ob::State *state) const
@@ -141,7 +133,7 @@ namespace burstar
         }
         radii[0] = radii[1] = radii[2] = 1.0;
         double angles[3];
-        euler::fromQuaternion(Eigen::Quaterniond(pose.linear()), angles);
+        euler::fromRotation(pose.linear(), angles);
         Eigen::Vector3d axes[3];
         euler::axes(angles, axes[0], axes[1], axes[2]);
         // The vertices relative to the body origin, turned as in the world: only the rotation matters.

@@ -15,7 +15,11 @@ namespace burstar
 
         void fromQuaternion(const Eigen::Quaterniond &q, double *angles)
         {
-            const Eigen::Matrix3d r = q.normalized().toRotationMatrix();
+            fromRotation(q.normalized().toRotationMatrix(), angles);
+        }
+
+        void fromRotation(const Eigen::Matrix3d &r, double *angles)
+        {
             // r(2,0) = -sin(pitch); clamped because rounding may take it just past 1.
             const double s = std::max(-1.0, std::min(1.0, -r(2, 0)));
             angles[1] = std::asin(s);

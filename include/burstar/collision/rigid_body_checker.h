@@ -82,6 +82,7 @@ namespace burstar
         std::shared_ptr<const fcl::CollisionGeometryd> worldModel_;
         bool planar_{true};
         double margin_{0.0};
+        double contactCheckBelow_{0.0};  ///< FCL's contact test decides distances below this (kContactCheck)
         double planarRadius_{0.0};  ///< SE2: the largest vertex distance from the body's z axis
         double bodyRadius_{0.0};  ///< the farthest robot vertex from the body origin
         mutable std::atomic<std::size_t> collisionChecks_{0};

@@ -18,6 +18,8 @@ namespace burstar
         /// The triple with pitch in [-pi/2, pi/2] and yaw, roll in [-pi, pi] for q (any norm but 0). At pitch
         /// +-pi/2 (gimbal lock) roll is 0 and yaw takes the whole turn.
         void fromQuaternion(const Eigen::Quaterniond &q, double *angles);
+        /// The same from a rotation matrix.
+        void fromRotation(const Eigen::Matrix3d &r, double *angles);
 
         /// The world-frame unit axes about which changing yaw, pitch and roll alone turns the body at angles.
         void axes(const double *angles, Eigen::Vector3d &yawAxis, Eigen::Vector3d &pitchAxis,
