@@ -9,11 +9,15 @@ is the guide path) and seed = the run number, so that its runs differ as RRTConn
 defaults. Prints per problem the medians of the first-solution time, of the guide time, of the counts (state
 checks, distance queries) and of the raw path length, and the ratio of the median times.
 
+With --warmup N, each plan first solves its problem N times untimed (`burstar plan --warmup`), so that the timed
+run is warm, as in a long-running application or OMPL's Benchmark, instead of a fresh process's first solve.
+
 With --configs, OMPL.app problem files instead (`burstar plan --config`), each planned within its own
 [benchmark] time_limit, at most --time-cap seconds.
 
 usage: bench/race.py [--burstar build/burstar] [--problems paper,mbm] [--runs N] [--time T]
-                     [--configs FILE.cfg ...] [--time-cap S] [--bur-set KEY=VALUE ...] [--json FILE]
+                     [--configs FILE.cfg ...] [--time-cap S] [--bur-set KEY=VALUE ...] [--warmup N]
+                     [--json FILE]
 """
 
 import argparse
@@ -65,7 +69,8 @@ def omplapp_problems(files, cap):
 
 
 def plan(args, problem, planner, extra, seconds):
-    command = [args.burstar, "plan"] + problem + ["--planner", planner, "--time", str(seconds)] + extra
+    command = ([args.burstar, "plan"] + problem + ["--planner", planner, "--time", str(seconds),
+                                                    "--warmup", str(args.warmup)] + extra)
     done = subprocess.run([str(c) for c in command], capture_output=True, text=True)
     try:
         d = json.loads(done.stdout)
@@ -93,6 +98,7 @@ def main():
     parser.add_argument("--configs", nargs="+", default=[], help="OMPL.app problem files instead of --problems")
     parser.add_argument("--time-cap", type=float, default=60.0, help="at most this many seconds per --configs plan")
     parser.add_argument("--bur-set", action="append", default=[], help="another BurARAstar KEY=VALUE")
+    parser.add_argument("--warmup", type=int, default=0, help="untimed solves before each timed one")
     parser.add_argument("--json", help="also write every run's JSON (without paths) to this file")
     args = parser.parse_args()
     kinds = args.problems.split(",")

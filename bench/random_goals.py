@@ -13,11 +13,13 @@ Each problem is planned with BurARAstar (its defaults, repair_time 0: stop at th
 from problem to problem). Prints one line per problem and the figures of issue 15: problems solved, the
 per-problem ratio of first-solution times (BurARAstar over RRTConnect; median, 95th percentile, geometric mean,
 over the problems both solved), and on how many of those BurARAstar's raw path is the shorter one.
-Deterministic problems for a given --seed (the planners' own seeds stay at their defaults).
+Deterministic problems for a given --seed (the planners' own seeds stay at their defaults). With --warmup N,
+each plan first solves its problem N times untimed (`burstar plan --warmup`), so that the timed run is warm, as in
+a long-running application or OMPL's Benchmark, instead of a fresh process's first solve.
 
 usage: bench/random_goals.py [--burstar build/burstar] [--scenes a,b,...] [--count N] [--seed S]
                              [--goals uniform|near] [--spread R] [--max-clearance M] [--time T]
-                             [--bur-set KEY=VALUE ...] [--out DIR] [--json FILE]
+                             [--bur-set KEY=VALUE ...] [--warmup N] [--out DIR] [--json FILE]
 """
 
 import argparse
@@ -135,6 +137,7 @@ def main():
     parser.add_argument("--max-clearance", type=float, default=0.03, help="metres, for --goals uniform")
     parser.add_argument("--time", type=float, default=5.0, help="seconds per plan")
     parser.add_argument("--bur-set", action="append", default=[], help="another BurARAstar KEY=VALUE")
+    parser.add_argument("--warmup", type=int, default=0, help="untimed solves before each timed one")
     parser.add_argument("--out", default="results/random_goals", help="where the requests are written")
     parser.add_argument("--json", help="also write every run's JSON (without paths) to this file")
     args = parser.parse_args()
@@ -159,7 +162,8 @@ def main():
             order = PLANNERS if len(problems) % 2 == 0 else tuple(reversed(PLANNERS))
             for planner in order:
                 d = run_json([args.burstar, "plan", "--robot", URDF, "--srdf", SRDF, "--scene", scene, "--request",
-                              request, "--planner", planner, "--time", args.time] + settings[planner])
+                              request, "--planner", planner, "--time", args.time, "--warmup", args.warmup] +
+                             settings[planner])
                 d.pop("path", None)
                 problem[planner] = d
             problems.append(problem)

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Instruction counts of the micro-benchmarks (bench/micro/) under callgrind: machine-independent figures for
 # before/after comparisons on a shared machine, where times are noise. Every benchmark runs a fixed number of
-# iterations (BURSTAR_MICRO_ITERATIONS: ITERATIONS below; each *Search one search), and callgrind counts the
-# instructions of each benchmark function, its set-up included.
+# iterations (BURSTAR_MICRO_ITERATIONS: ITERATIONS below; each *Search one search, each first-solution benchmark
+# at most 20 solves), and callgrind counts the instructions of each benchmark function, its set-up included.
 #   scripts/micro_counts.sh [REGEX]      REGEX selects benchmarks as --benchmark_filter does (default: all)
 # Prints one line per benchmark: its name, instructions in all, and per iteration. BUILD_DIR (default build),
 # ITERATIONS (default 2000), OUT (default results/micro_counts) and MICRO_BINARY (a burstar_micro built
@@ -21,7 +21,7 @@ binary=${MICRO_BINARY:-$build_dir/bench/burstar_micro}
 rm -rf "$out"
 mkdir -p "$out"
 
-# The benchmark functions of bench/micro/micro_bench.cpp, as callgrind names them.
+# The benchmark functions of bench/micro/, as callgrind names them.
 functions=(
   "forwardKinematics(benchmark::State&, unsigned long)" "stateCheck(benchmark::State&, unsigned long)"
   "clearance(benchmark::State&, unsigned long, bool)" "worldDistance(benchmark::State&, unsigned long, bool)"
@@ -29,10 +29,11 @@ functions=(
   "edgeCheck(benchmark::State&, unsigned long)" "graphReset(benchmark::State&, unsigned long)"
   "burMoves(benchmark::State&, unsigned long, int)" "halfSpaces(benchmark::State&, unsigned long)"
   "expansionCold(benchmark::State&, unsigned long, bool)" "search(benchmark::State&, unsigned long, bool)"
-  "meshClearance(benchmark::State&, int)" "meshStateCheck(benchmark::State&, int)")
+  "meshClearance(benchmark::State&, int)" "meshStateCheck(benchmark::State&, int)"
+  "guide(benchmark::State&, unsigned long)" "firstSolution(benchmark::State&, unsigned long, bool)")
 # A dump at the exit of each, and of the scenarios' loading before them. (Callgrind 3.19 honours only the first
 # of several --dump-before, --zero-before or --toggle-collect options, but every --dump-after.)
-dumps=("--dump-after=burstar::micro::scenarios()")
+dumps=("--dump-after=burstar::micro::scenarios()" "--dump-after=burstar::micro::firstSolutionProblems()")
 for f in "${functions[@]}"; do
   dumps+=("--dump-after=burstar::micro::(anonymous namespace)::$f")
 done
@@ -43,8 +44,9 @@ BURSTAR_MICRO_ITERATIONS=$iterations valgrind --tool=callgrind --callgrind-out-f
 
 python3 - "$out" "$iterations" <<'PY'
 import glob, json, re, sys
-out, iterations = sys.argv[1], int(sys.argv[2])
-names = [b["name"].split("/iterations:")[0] for b in json.load(open(f"{out}/micro.json"))["benchmarks"]]
+out = sys.argv[1]
+benchmarks = json.load(open(f"{out}/micro.json"))["benchmarks"]
+names = [b["name"].split("/iterations:")[0] for b in benchmarks]
 # The dump at a benchmark function's exit holds what ran since the dump before: the function and Google
 # Benchmark's own work between benchmarks (a few hundred instructions).
 files = sorted(glob.glob(f"{out}/callgrind.*.*"), key=lambda f: int(f.rsplit(".", 1)[1]))
@@ -56,7 +58,7 @@ for f in files:
 if len(costs) != len(names):
     sys.exit(f"micro_counts: {len(costs)} dumps for {len(names)} benchmarks")
 print(f"{'benchmark':<40} {'instructions':>15} {'per iteration':>14}")
-for name, cost in zip(names, costs):
-    count = 1 if "Search" in name else iterations
+for name, cost, b in zip(names, costs, benchmarks):
+    count = b["iterations"]  # 1 for each *Search, fewer than ITERATIONS for the first-solution benchmarks
     print(f"{name:<40} {cost:>15,} {cost / count:>14,.0f}")
 PY

@@ -178,6 +178,31 @@ TEST_F(Reliability, PlanTwiceGivesTheSameJsonExceptTimes)
     }
 }
 
+TEST_F(Reliability, WarmupRunsLeaveTheTimedRunAsItWouldBeAlone)
+{
+    // The warm-ups run with other seeds and are forgotten: the timed run's path and counts are those of a plan
+    // without them (a leaked seed, counter or solution would change them).
+    std::vector<std::string> arguments = planArguments(7, 2);
+    arguments.insert(arguments.end(), {"--set", "repair_time=0", "--set", "seed=3", "--time", "60"});
+    std::vector<std::string> warm = arguments;
+    warm.insert(warm.end(), {"--warmup", "2"});
+    const CliResult alone = runCliIn("", arguments);
+    const CliResult warmed = runCliIn("", warm);
+    ASSERT_EQ(alone.exitCode, 0) << alone.err;
+    ASSERT_EQ(warmed.exitCode, 0) << warmed.err;
+    EXPECT_EQ(withoutTimes(alone.out), withoutTimes(warmed.out));
+
+    for (const std::string bad : {"-1", "1.5", "many"})
+    {
+        std::vector<std::string> wrong = arguments;
+        wrong.insert(wrong.end(), {"--warmup", bad});
+        const CliResult refused = runCliIn("", wrong);
+        EXPECT_EQ(refused.exitCode, 1) << bad;
+        EXPECT_NE(refused.err.find("--warmup"), std::string::npos) << refused.err;
+        EXPECT_TRUE(refused.out.empty()) << refused.out;
+    }
+}
+
 TEST_F(Reliability, TwoPlannersAtOnceGiveTheirSerialResults)
 {
     // Two problems of different robots, each with a planner of its own: once one after the other, then both

@@ -18,6 +18,10 @@
 // same arm as meshes, and the primitive arm among the obstacles as meshes: Clearance and StateCheck on 500 random
 // states, what a mesh costs against its primitive twin.
 //
+// Guide / BurFirstSolution / RRTConnectSolve (micro_first_solution.cpp): BurARAstar's guide path alone, BurARAstar's
+// solve() to its first solution and OMPL's RRTConnect's solve(), warm and in one process, on the paper's six scenarios
+// and the Panda in a bookshelf: the head-to-head without a fresh process's first-use costs or OMPL's watcher thread.
+//
 // IdealNarrowphase is the floor a clearance query is compared with: only the FCL distance calls it cannot avoid,
 // one per link (the link's nearest shape-obstacle pair, found beforehand), on precomputed poses.
 //
@@ -46,6 +50,7 @@
 #include "burstar/search/bur_primitives.h"
 #include "burstar/search/joint_lattice_graph.h"
 #include "burstar/search/lattice.h"
+#include "micro_first_solution.h"
 #include "micro_meshes.h"
 #include "micro_scenarios.h"
 
@@ -501,6 +506,7 @@ namespace burstar::micro
                 add("LatticeSearch", search, false)->Unit(benchmark::kMillisecond);
             }
             registerMeshBenchmarks(iterations);
+            registerFirstSolutionBenchmarks(iterations);
         }
     }  // namespace
 }  // namespace burstar::micro

@@ -1,4 +1,5 @@
 // burstar plan: solve one problem with one planner and print the result as JSON.
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -33,9 +34,9 @@ namespace burstar::cli
         const char *const kPlanUsage =
             "usage: burstar plan --robot URDF [--srdf SRDF] --scene SCENE.yaml --request REQUEST.yaml\n"
             "                    [--planner NAME] [--set KEY=VALUE ...] [--time SECONDS] [--json FILE]\n"
-            "                    [--svg FILE] [--package-path DIR[:DIR...]]\n"
+            "                    [--svg FILE] [--package-path DIR[:DIR...]] [--warmup N]\n"
             "       burstar plan --config PROBLEM.cfg [--planner NAME] [--set KEY=VALUE ...] [--time SECONDS]\n"
-            "                    [--json FILE] [--svg FILE]\n"
+            "                    [--json FILE] [--svg FILE] [--warmup N]\n"
             "\n"
             "Solves one planning problem and prints a JSON object:\n"
             "  {\"planner\", \"status\", \"solved\", \"first_solution_time\", \"first_solution_expansions\",\n"
@@ -65,6 +66,9 @@ namespace burstar::cli
             "  --time SECONDS    time limit; default: the request's allowed_planning_time, else 10\n"
             "                    (with --config: 10; the file's time_limit is for burstar bench)\n"
             "  --json FILE       also write the JSON object to FILE\n"
+            "  --warmup N        solve the problem N times first, untimed and unreported, each from clear()\n"
+            "                    (an ARA* planner with seeds other than its own): the timed run then finds\n"
+            "                    code and memory warm, as in a long-running application or OMPL's Benchmark\n"
             "  --svg FILE        draw the problem and the solution: a top view of the obstacles and of the\n"
             "                    robot along the path (the x-y projection for robots that are not planar arms);\n"
             "                    for 2 joints also the C-space with its C-obstacles and the states that\n"
@@ -72,6 +76,36 @@ namespace burstar::cli
             "  --help            this text\n";
 
         constexpr double kDefaultTime = 10.0;
+
+        unsigned int warmupRuns(const Options &options)
+        {
+            if (!options.has("--warmup"))
+                return 0;
+            const double runs = parseNumber(options.get("--warmup"), "--warmup", "a number of runs >= 0");
+            if (!(runs >= 0.0) || runs > 1000.0 || runs != std::floor(runs))
+                throw InputError("command line", "--warmup",
+                                 "a whole number of runs from 0 to 1000, got '" + options.get("--warmup") + "'");
+            return static_cast<unsigned int>(runs);
+        }
+
+        // The --warmup runs: solved and forgotten as OMPL's Benchmark forgets a run (clear(), the problem
+        // definition's solutions). An ARA* planner gets seeds its timed run does not use, so that no warm-up
+        // replays the timed run's path; its own seed is put back afterwards.
+        void warmUp(og::SimpleSetup &setup, ob::Planner &planner, unsigned int runs, double timeLimit)
+        {
+            std::string seed;
+            const bool seeded =
+                dynamic_cast<const ARAStarPlanner *>(&planner) && planner.params().getParam("seed", seed);
+            for (unsigned int run = 0; run < runs; ++run)
+            {
+                if (seeded)
+                    planner.params().setParam("seed", std::to_string(std::stoul(seed) + 1 + run));
+                setup.solve(ob::timedPlannerTerminationCondition(timeLimit));
+                setup.clear();
+            }
+            if (seeded)
+                planner.params().setParam("seed", seed);
+        }
 
         void requireKeyValue(const std::string &setting)
         {
@@ -298,6 +332,7 @@ namespace burstar::cli
                     throw UsageError(std::string("--config names the whole problem: no ") + other + " with it");
             for (const std::string &setting : options.all("--set"))
                 requireKeyValue(setting);
+            const unsigned int warmups = warmupRuns(options);
             ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
             const double timeLimit = timeLimitOf(options, kDefaultTime);
 
@@ -319,6 +354,7 @@ namespace burstar::cli
                 if (!problem.checker->isValid(state))
                     std::cerr << "burstar plan: the " << which << " state of " << problem.config.file
                               << " is in collision or out of the volume\n";
+            warmUp(setup, *planner, warmups, timeLimit);
             problem.checker->resetCounters();
 
             const ob::PlannerStatus status = setup.solve(ob::timedPlannerTerminationCondition(timeLimit));
@@ -353,7 +389,7 @@ namespace burstar::cli
         if (!options.parse(argc, argv,
                            {{"--robot"}, {"--srdf"}, {"--scene"}, {"--request"}, {"--planner"},
                             {"--set", true}, {"--time"}, {"--json"}, {"--svg"}, {"--package-path", true},
-                            {"--config"}},
+                            {"--config"}, {"--warmup"}},
                            "plan"))
         {
             std::cout << kPlanUsage;
@@ -367,6 +403,7 @@ namespace burstar::cli
         // Usage is judged before any file is read.
         for (const std::string &setting : options.all("--set"))
             requireKeyValue(setting);
+        const unsigned int warmups = warmupRuns(options);
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
         ProblemOptions problemOptions;
@@ -401,6 +438,9 @@ namespace burstar::cli
             std::cerr << "burstar plan: " << invalidEndpoint << "\n";
             ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
         }
+        warmUp(setup, *planner, warmups, timeLimit);
+        // The counts in the JSON are the timed solve's: not the endpoint checks above, nor the warm-ups'.
+        problem.checker->resetCounters();
         // Polled at every check rather than OMPL's solve(seconds), whose watcher thread looks only every 0.1 s:
         // the run ends within milliseconds of the limit (docs/results.md, "Time-limit overshoot").
         const ob::PlannerStatus status = setup.solve(ob::timedPlannerTerminationCondition(timeLimit));

@@ -61,6 +61,8 @@ namespace burstar
         range_ = 0.2 * si->getMaximumExtent();
         // A spine shorter than one step of the motion validator gains nothing over a checked step.
         minimumStep_ = si->getStateValidityCheckingResolution() * si->getMaximumExtent();
+        for (std::size_t j = 0; j < n_; ++j)
+            anyWraps_ = anyWraps_ || map_.wraps(j);
         provider_ = dynamic_cast<const ClearanceProvider *>(si->getStateValidityChecker().get());
         JointCoupling coupling;
         if (options_.useBurs && provider_ && provider_->jointCoupling(coupling) && coupling.joints == n_)
@@ -79,7 +81,18 @@ namespace burstar
 
     double GuideTree::distance(const double *p, const double *q) const
     {
+        // Every nearest-neighbour query calls this tens of times: without wrapping dimensions the loop is plain
+        // (the same sums bit for bit).
         double sum = 0.0;
+        if (!anyWraps_)
+        {
+            for (std::size_t j = 0; j < n_; ++j)
+            {
+                const double d = p[j] - q[j];
+                sum += d * d;
+            }
+            return std::sqrt(sum);
+        }
         for (std::size_t j = 0; j < n_; ++j)
         {
             double d = std::abs(p[j] - q[j]);

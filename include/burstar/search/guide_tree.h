@@ -33,7 +33,10 @@ namespace burstar
         struct Options
         {
             double criticalDistance{0.03};  ///< d_crit [m]: nodes nearer the world grow by checked steps
-            unsigned int spines{7};         ///< spines per bur
+            /// Spines per bur: the one towards the sample and one towards a random state. More explore more per
+            /// distance query but grow the trees that every nearest-neighbour query searches; 2 measured fastest
+            /// on the paper's scenarios and on MotionBenchMaker's (docs/results.md, "Spines per bur").
+            unsigned int spines{2};
             double spineReach{3.141592653589793};  ///< a spine's target lies at most this far (rad)
             /// Extensions in one connect attempt where burs are grown (RRT-Connect's checked connect has no limit).
             unsigned int connectSteps{50};
@@ -119,6 +122,7 @@ namespace burstar
         const JointVectorMap &map_;
         Options options_;
         std::size_t n_;
+        bool anyWraps_{false};
         std::mt19937 rng_;
         const ClearanceProvider *provider_{nullptr};
         std::unique_ptr<SpineCertificate> certificate_;
