@@ -93,7 +93,7 @@ namespace burstar::micro
             const std::size_t checks = p.checker->collisionChecks(), queries = p.checker->distanceQueries();
             std::uint32_t seed = 1;
             std::size_t solved = 0;
-            double nodes = 0, burs = 0, spines = 0, checkedSteps = 0, iterations = 0;
+            double nodes = 0, burs = 0, spines = 0, spineLength = 0, checkedSteps = 0, iterations = 0;
             for (auto _ : state)
             {
                 const ob::PlannerTerminationCondition stop = limit(5.0);
@@ -103,6 +103,7 @@ namespace burstar::micro
                 nodes += s.nodes;
                 burs += s.burCount;
                 spines += s.spines;
+                spineLength += s.spineLength;
                 checkedSteps += s.checkedSteps;
                 iterations += s.iterations;
             }
@@ -111,6 +112,7 @@ namespace burstar::micro
             state.counters["nodes"] = nodes / n;
             state.counters["burs"] = burs / n;
             state.counters["spines"] = spines / n;
+            state.counters["spine_length"] = spines > 0 ? spineLength / spines : 0.0;
             state.counters["checked_steps"] = checkedSteps / n;
             state.counters["iterations"] = iterations / n;
         }
