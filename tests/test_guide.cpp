@@ -611,6 +611,49 @@ TEST_F(GuideTest, AFoundGuideIsAlwaysASolution)
         }
 }
 
+TEST_F(GuideTest, GuideSpinesSetsTheSpinesPerBurOfThePlannersGuide)
+{
+    // guide_spines reaches the planner's guide tree: its guide is the tree's with that many spines per bur.
+    auto problem = burstar_test::loadPlanar(7, 2);
+    const auto si = problem.setup->getSpaceInformation();
+    si->setup();
+    for (const unsigned int spines : {1u, 2u, 7u})
+    {
+        SCOPED_TRACE(std::to_string(spines) + " spines");
+        burstar::GuideTree::Options options;
+        options.spines = spines;
+        burstar::GuideTree tree(si, problem.checker->jointMap(), 3, options);
+        tree.solve(problem.start, problem.goal, [] { return false; });
+        ASSERT_GT(tree.statistics().burCount, 0u);
+
+        auto planner = std::make_shared<burstar::BurARAstar>(si);
+        ASSERT_TRUE(planner->params().setParam("guide_spines", std::to_string(spines)));
+        ASSERT_TRUE(planner->params().setParam("seed", "3"));
+        planner->setRepairTime(0.0);
+        problem.setup->setPlanner(planner);
+        problem.setup->setup();
+        ASSERT_EQ(problem.setup->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(planner->guideStatistics().spines, tree.statistics().spines);
+        EXPECT_EQ(planner->guideStatistics().nodes, tree.statistics().nodes);
+        problem.setup->clear();
+    }
+    auto planner = std::make_shared<burstar::BurARAstar>(si);
+    for (const char *bad : {"0", "65", "two", "-1"})
+    {
+        bool accepted = true;
+        try
+        {
+            accepted = planner->params().setParam("guide_spines", bad);
+        }
+        catch (const ompl::Exception &)
+        {
+            accepted = false;
+        }
+        EXPECT_FALSE(accepted) << bad;
+    }
+    EXPECT_EQ(planner->getGuideSpines(), 2u);
+}
+
 TEST_F(GuideTest, TheSearchFollowsAGuideThatLeavesTheCageAndComesBack)
 {
     // tests/data/guide/cage_near_12.yaml: issue 9's guide tree (the checked RRT-Connect, seed 1) leaves the cage and

@@ -77,6 +77,9 @@ namespace burstar
                              &ARAStarPlanner::getExperienceWeight, "1.:0.5:10.");
         declareParam<double>("guide_time", this, &ARAStarPlanner::setGuideTime, &ARAStarPlanner::getGuideTime,
                              "0.1:0.1:600.");
+        planner_params::declareWholeNumber<unsigned int>(
+            *this, "guide_spines", [this](unsigned int spines) { setGuideSpines(spines); },
+            [this] { return getGuideSpines(); }, 1u, "1:1:16");
         planner_params::declareTrueFalse(
             *this, "publish_guide", [this](bool enabled) { setPublishGuide(enabled); },
             [this] { return getPublishGuide(); });
@@ -187,6 +190,14 @@ namespace burstar
             throw ompl::Exception(getName() + ": guide_time: expected seconds > 0 (inf: until the solve stops), got " +
                                   toString(seconds));
         guideTimeLimit_ = seconds;
+    }
+
+    void ARAStarPlanner::setGuideSpines(unsigned int spines)
+    {
+        if (spines < 1 || spines > 64)
+            throw ompl::Exception(getName() + ": guide_spines: expected a whole number from 1 to 64, got " +
+                                  std::to_string(spines));
+        guideSpines_ = spines;
     }
 
     void ARAStarPlanner::setPreset(const std::string &preset)
@@ -383,7 +394,9 @@ namespace burstar
             const auto started = std::chrono::steady_clock::now();
             const double limit = std::min(planningTime_, guideTimeLimit_);
             const auto stop = [&] { return ptc() || secondsSince(started) >= limit; };
-            GuideTree tree(searchSi_, *searchMap_, seed_, GuideTree::Options());
+            GuideTree::Options options;
+            options.spines = guideSpines_;
+            GuideTree tree(searchSi_, *searchMap_, seed_, options);
             guide_ = tree.solve(startValues_, targets_.front(), stop);
             guideStatistics_ = tree.statistics();
             guideTime_ = secondsSince(started);

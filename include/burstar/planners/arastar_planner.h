@@ -86,6 +86,10 @@ namespace burstar
         /// Seconds the guide path may take before the search goes on with the joint-distance heuristic.
         void setGuideTime(double seconds);
         double getGuideTime() const { return guideTimeLimit_; }
+        /// Spines per bur of the guide tree (GuideTree::Options::spines), 1 to 64: more explore more per distance
+        /// query and grow larger trees.
+        void setGuideSpines(unsigned int spines);
+        unsigned int getGuideSpines() const { return guideSpines_; }
         /// true (the default): the guide path is the first solution, published as soon as it is found.
         /// false: the first solution is the search's own; the guide is published only when a run would
         /// otherwise end without a solution (time up, memory limit, lattice exhausted).
@@ -266,6 +270,7 @@ namespace burstar
         double experienceWeight_{5.0};
         unsigned int seed_{1};
         double guideTimeLimit_{std::numeric_limits<double>::infinity()};  ///< guide_time; inf: until the solve stops
+        unsigned int guideSpines_{GuideTree::Options().spines};  ///< guide_spines
         double guideTime_{0.0};
         std::size_t guideWaypoints_{0};
         double experienceWeightUsed_{0.0};  ///< ε_E of the last guide, raised from experienceWeight_ if needed
