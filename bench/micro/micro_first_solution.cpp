@@ -114,7 +114,7 @@ namespace burstar::micro
             state.counters["spines"] = spines / n;
             state.counters["spine_length"] = spines > 0 ? spineLength / spines : 0.0;
             state.counters["checked_steps"] = checkedSteps / n;
-            state.counters["iterations"] = iterations / n;
+            state.counters["guide_iterations"] = iterations / n;
         }
 
         // The planner's solve() from clear() to its first solution: BurARAstar with its defaults, or RRTConnect.
