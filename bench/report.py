@@ -365,10 +365,12 @@ def head_to_head(names, checks, time_limit_of):
     """One table over the scenarios: per planner the median time to a first solution, the solved share and the
     median raw path length, and BurARAstar's median time over RRTConnect's. For the ARA* planners the time is
     their `first solution time`; for the others OMPL's `time` of solve(), a first-solution time when they stop
-    there (`stop_at_first_solution`). OMPL's `time` of a planner with progress properties (the ARA* planners,
-    RRTstar, BITstar, LazyPRM; not RRTConnect) includes starting and joining OMPL's progress-sampling thread,
-    which under load costs milliseconds; the last column gives BurARAstar's ratio on OMPL's `time` too. Runs
-    without a solution count with the time limit, so failing cannot make a planner faster."""
+    there (`stop_at_first_solution`). OMPL's `time` includes joining the termination-condition thread of
+    solve(ptc, 0.1), which checks the limits and then sleeps in 1 ms steps: a solve that outlasts its first check
+    waits up to a millisecond more, whichever the planner (and a planner with progress properties also waits for
+    OMPL's progress-sampling thread, about 0.1 ms idle, milliseconds under load); the last column gives
+    BurARAstar's ratio on OMPL's `time` too. Runs without a solution count with the time limit, so failing cannot
+    make a planner faster."""
     planner_names = sorted({p for name in names for p in checks[name]},
                            key=lambda p: ({"BurARAstar": 0, "RRTConnect": 1, "LatticeARAstar": 2}.get(p, 3), p))
     if not ("BurARAstar" in planner_names and "RRTConnect" in planner_names):
@@ -378,8 +380,9 @@ def head_to_head(names, checks, time_limit_of):
              "solution counts with the time limit; ARA* planners: their `first solution time`, others: OMPL's "
              "`time`, which is that with `stop_at_first_solution`), runs solved / runs, median raw path length "
              "(joint space, rad) of the solved runs. Last columns: BurARAstar's median over RRTConnect's, on "
-             "its `first solution time` and on OMPL's `time` (which for BurARAstar, not for RRTConnect, "
-             "includes OMPL's progress-sampling thread).", ""]
+             "its `first solution time` and on OMPL's `time` (which for any planner includes up to about 1 ms "
+             "of waiting for OMPL's termination-condition thread, and for BurARAstar, not RRTConnect, its "
+             "progress-sampling thread).", ""]
     lines.append("| scenario | %s | Bur / RRTConnect | same, OMPL time |" % " | ".join(planner_names))
     lines.append("|---|%s---:|---:|" % ("---:|" * len(planner_names)))
 
