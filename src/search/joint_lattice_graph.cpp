@@ -298,6 +298,10 @@ namespace burstar
         moves_.clear();
         const double *q = lattice_.values(state);
         generator_.moves(q, lattice_, moves_);
+        // Every move's hash slot is asked for at once, so that the lookups' cache misses overlap.
+        for (const Move &move : moves_)
+            if (move.steps != 0)
+                lattice_.prefetchNeighbour(state, move.joint, move.steps);
         for (const Move &move : moves_)
         {
             StateId next = kNoState;

@@ -9,6 +9,8 @@
 
 #include <boost/math/constants/constants.hpp>
 
+#include "burstar/search/mapped_memory.h"
+
 namespace burstar
 {
     namespace
@@ -18,6 +20,9 @@ namespace burstar
         // A value that lies on a cell boundary by construction must not fall to the neighbouring cell
         // because of rounding; this slack is far below any useful spacing.
         constexpr double kCellSlack = 1e-9;
+
+        // Lattices of more dimensions than this are not prefetched (a key on the stack).
+        constexpr std::size_t kMaxPrefetchDimension = 32;
     }  // namespace
 
     void JointLattice::reset(const Joints &joints, const double *anchor, double resolution, Identity identity,
@@ -159,16 +164,23 @@ namespace burstar
         return h;
     }
 
-    JointLattice::Slots::Slots(std::size_t count)
-      : slot_(static_cast<StateId *>(std::calloc(count, sizeof(StateId)))), count_(count)
+    // Small tables from calloc; large ones in pages of their own, which need no clearing (calloc clears memory
+    // it takes back from the heap, and glibc keeps freed tables of up to 32 MB on the heap).
+    JointLattice::Slots::Slots(std::size_t count) : count_(count)
     {
+        const std::size_t bytes = count * sizeof(std::uint64_t);
+        slot_ = static_cast<std::uint64_t *>(mappedBytes(count) ? mapped_memory::map(bytes)
+                                                                : std::calloc(count, sizeof(std::uint64_t)));
         if (!slot_)
             throw std::bad_alloc();
     }
 
     JointLattice::Slots::~Slots()
     {
-        std::free(slot_);
+        if (mappedBytes(count_))
+            mapped_memory::unmap(slot_, count_ * sizeof(std::uint64_t));
+        else
+            std::free(slot_);
     }
 
     JointLattice::Slots::Slots(Slots &&other) noexcept
@@ -183,13 +195,17 @@ namespace burstar
         return *this;
     }
 
-    StateId JointLattice::find(const Slots &slots, const std::int32_t *key, std::size_t *emptySlot) const
+    StateId JointLattice::find(const Slots &slots, const std::int32_t *key, std::uint64_t h,
+                               std::size_t *emptySlot) const
     {
         const std::size_t mask = slots.count() - 1;
-        std::size_t slot = hash(key) & mask;
+        const std::uint64_t tag = h & ~0xFFFFFFFFull;
+        std::size_t slot = h & mask;
         for (; slots[slot] != 0; slot = (slot + 1) & mask)
         {
-            const StateId id = slots[slot] - 1;
+            if ((slots[slot] & ~0xFFFFFFFFull) != tag)
+                continue;
+            const StateId id = StateId((slots[slot] & 0xFFFFFFFFull) - 1);
             const std::int32_t *stored = cell(id);
             std::size_t j = 0;
             while (j < dimension_ && stored[j] == key[j])
@@ -205,10 +221,11 @@ namespace burstar
     void JointLattice::place(StateId id)
     {
         const std::size_t mask = table_.count() - 1;
-        std::size_t slot = hash(cell(id)) & mask;
+        const std::uint64_t h = hash(cell(id));
+        std::size_t slot = h & mask;
         while (table_[slot] != 0)
             slot = (slot + 1) & mask;
-        table_[slot] = id + 1;
+        table_[slot] = slotOf(id, h);
     }
 
     // Rehashing millions of states at once would stall the search for a quarter of a second: the new table
@@ -238,9 +255,10 @@ namespace burstar
     {
         migrateSome();
         std::size_t slot = 0;
-        StateId found = find(table_, key, &slot);
+        const std::uint64_t h = hash(key);
+        StateId found = find(table_, key, h, &slot);
         if (found == kNoState && oldTable_.count() != 0)
-            found = find(oldTable_, key, nullptr);
+            found = find(oldTable_, key, h, nullptr);
         if (found != kNoState)
         {
             *created = false;
@@ -251,15 +269,12 @@ namespace burstar
         if (v)
             values_.insert(values_.end(), v, v + dimension_);
         else
-            for (std::size_t j = 0; j < dimension_; ++j)
-            {
-                double value = anchor_[j] + key[j] * spacing_[j];
-                if (joints_.wraps[j])
-                    value = std::remainder(value, kTwoPi);
-                values_.push_back(value);
-            }
+        {
+            values_.resize(values_.size() + dimension_);
+            valuesOfCell(key, values_.end() - dimension_);
+        }
         onGrid_.push_back(1);
-        table_[slot] = id + 1;
+        table_[slot] = slotOf(id, h);
         if (2 * size_ > table_.count())
             startGrowth();
         *created = true;
@@ -293,9 +308,42 @@ namespace burstar
         const StateId id = findOrInsert(scratchCell_.data(), &isNew);
         if (created)
             *created = isNew;
-        const double *v = values(id);
-        std::copy(v, v + dimension_, target_.begin());
+        // The values follow from the cell, as findOrInsert made them: computing them again costs less than
+        // reading them back from a state the cache has long lost.
+        valuesOfCell(scratchCell_.data(), target_.data());
         return id;
+    }
+
+    void JointLattice::valuesOfCell(const std::int32_t *key, double *out) const
+    {
+        for (std::size_t j = 0; j < dimension_; ++j)
+        {
+            double value = anchor_[j] + key[j] * spacing_[j];
+            if (joints_.wraps[j])
+                value = std::remainder(value, kTwoPi);
+            out[j] = value;
+        }
+    }
+
+    void JointLattice::prefetchNeighbour(StateId from, std::size_t joint, std::int32_t steps) const
+    {
+        if (identity_ != Identity::AnchoredGrid || steps == 0)
+            return;
+        std::int32_t key[kMaxPrefetchDimension];
+        if (dimension_ > kMaxPrefetchDimension)
+            return;
+        const std::int32_t *origin = cell(from);
+        std::copy(origin, origin + dimension_, key);
+        std::int32_t &c = key[joint];
+        if (cellsPerTurn_[joint] > 0)
+        {
+            c = (c + steps) % cellsPerTurn_[joint];
+            if (c < 0)
+                c += cellsPerTurn_[joint];
+        }
+        else
+            c += steps;
+        __builtin_prefetch(table_.data() + (hash(key) & (table_.count() - 1)));
     }
 
     StateId JointLattice::addOffGrid(const double *v)
@@ -312,6 +360,6 @@ namespace burstar
         if (size_ == 0)
             return 0.0;
         const double perState = double(dimension_) * (sizeof(std::int32_t) + sizeof(double)) + sizeof(char);
-        return perState + double((table_.count() + oldTable_.count()) * sizeof(StateId)) / double(size_);
+        return perState + double((table_.count() + oldTable_.count()) * sizeof(std::uint64_t)) / double(size_);
     }
 }  // namespace burstar

@@ -1,7 +1,5 @@
 #pragma once
 
-#include <sys/mman.h>
-
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
@@ -9,6 +7,8 @@
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
+
+#include "burstar/search/mapped_memory.h"
 
 namespace burstar
 {
@@ -128,17 +128,13 @@ namespace burstar
                 grown = std::realloc(static_cast<void *>(data_), bytes);
             else if (mapped(capacity_))
             {
-                grown = ::mremap(static_cast<void *>(data_), capacity_ * sizeof(T), bytes, MREMAP_MAYMOVE);
-                if (grown == MAP_FAILED)
-                    grown = nullptr;
+                grown = mapped_memory::remap(static_cast<void *>(data_), capacity_ * sizeof(T), bytes);
             }
             else
             {
                 // From the heap to pages of its own: one copy, of less than kMappedBytes.
-                grown = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-                if (grown == MAP_FAILED)
-                    grown = nullptr;
-                else
+                grown = mapped_memory::map(bytes);
+                if (grown)
                 {
                     if (size_ != 0)
                         std::memcpy(grown, static_cast<const void *>(data_), size_ * sizeof(T));
@@ -154,7 +150,7 @@ namespace burstar
         void release()
         {
             if (mapped(capacity_))
-                ::munmap(static_cast<void *>(data_), capacity_ * sizeof(T));
+                mapped_memory::unmap(static_cast<void *>(data_), capacity_ * sizeof(T));
             else
                 std::free(data_);
             data_ = nullptr;

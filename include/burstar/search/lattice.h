@@ -73,6 +73,11 @@ namespace burstar
         /// Identity::FirstState only: the state of the key cell of these values, made with them if new.
         StateId insertState(const double *values);
 
+        /// Asks the memory system for the hash slot of the grid state `steps` cells from `from` along `joint`,
+        /// so that a neighbour() call soon after finds it in cache: a successor generator calls it for all its
+        /// moves before it makes them, and their cache misses overlap instead of following one another.
+        void prefetchNeighbour(StateId from, std::size_t joint, std::int32_t steps) const;
+
         /// Adds an off-grid state with these exact joint values (a goal, for instance).
         StateId addOffGrid(const double *values);
 
@@ -80,8 +85,11 @@ namespace burstar
         double bytesPerState() const;
 
     private:
-        /// Hash slots holding id + 1, 0 when empty, from calloc: a new table costs nothing to clear, its pages
-        /// stay the system's zero pages until written. The count is a power of two.
+        /// Hash slots, 0 when empty, else id + 1 in the low 32 bits and the high 32 bits of the cell's hash
+        /// above them: a probe that meets another cell's slot tells it from the tag, without reading that
+        /// state's cell (a cache miss per probe in a lattice of millions). A new table costs nothing to clear:
+        /// small ones come from calloc, large ones are pages of their own (mapped_memory.h), the system's zero
+        /// pages until written. The count is a power of two.
         class Slots
         {
         public:
@@ -93,22 +101,27 @@ namespace burstar
             Slots(const Slots &) = delete;
             Slots &operator=(const Slots &) = delete;
             std::size_t count() const { return count_; }
-            StateId &operator[](std::size_t i) { return slot_[i]; }
-            StateId operator[](std::size_t i) const { return slot_[i]; }
+            std::uint64_t &operator[](std::size_t i) { return slot_[i]; }
+            std::uint64_t operator[](std::size_t i) const { return slot_[i]; }
+            const std::uint64_t *data() const { return slot_; }
 
         private:
-            StateId *slot_{nullptr};
+            static bool mappedBytes(std::size_t count) { return count * sizeof(std::uint64_t) >= (1u << 20); }
+            std::uint64_t *slot_{nullptr};
             std::size_t count_{0};
         };
+        static std::uint64_t slotOf(StateId id, std::uint64_t hash) { return (hash & ~0xFFFFFFFFull) | (id + 1ull); }
 
         // values: the joint values of a new state; null to compute them from the cell (anchored grid).
         StateId findOrInsert(const std::int32_t *cell, bool *created, const double *values = nullptr);
         // Identity::FirstState: target_ becomes from's values moved along joint; false outside the limits.
         bool moveTarget(StateId from, std::size_t joint, double displacement);
         void keyOf(const double *values, std::int32_t *key) const;
+        // Anchored grid: the joint values of a cell.
+        void valuesOfCell(const std::int32_t *key, double *out) const;
         std::uint64_t hash(const std::int32_t *cell) const;
-        /// The state with this cell in slots, or kNoState and (emptySlot) where it would go.
-        StateId find(const Slots &slots, const std::int32_t *cell, std::size_t *emptySlot) const;
+        /// The state with this cell (whose hash is h) in slots, or kNoState and (emptySlot) where it would go.
+        StateId find(const Slots &slots, const std::int32_t *cell, std::uint64_t h, std::size_t *emptySlot) const;
         void place(StateId id);
         void startGrowth();
         void migrateSome();
