@@ -289,21 +289,8 @@ namespace burstar
             const double length = double(steps < 0 ? -steps : steps) * spacing_[joint];
             return displaced(from, joint, steps < 0 ? -length : length, created);
         }
-        const std::int32_t *origin = cell(from);
-        std::copy(origin, origin + dimension_, scratchCell_.begin());
-        std::int32_t &c = scratchCell_[joint];
-        if (cellsPerTurn_[joint] > 0)
-        {
-            c = (c + steps) % cellsPerTurn_[joint];
-            if (c < 0)
-                c += cellsPerTurn_[joint];
-        }
-        else
-        {
-            c += steps;
-            if (c < minCell_[joint] || c > maxCell_[joint])
-                return kNoState;
-        }
+        if (!movedCell(from, joint, steps, scratchCell_.data()))
+            return kNoState;
         bool isNew = false;
         const StateId id = findOrInsert(scratchCell_.data(), &isNew);
         if (created)
@@ -330,20 +317,24 @@ namespace burstar
         if (identity_ != Identity::AnchoredGrid || steps == 0)
             return;
         std::int32_t key[kMaxPrefetchDimension];
-        if (dimension_ > kMaxPrefetchDimension)
-            return;
+        if (dimension_ <= kMaxPrefetchDimension && movedCell(from, joint, steps, key))
+            __builtin_prefetch(table_.data() + (hash(key) & (table_.count() - 1)));
+    }
+
+    bool JointLattice::movedCell(StateId from, std::size_t joint, std::int32_t steps, std::int32_t *out) const
+    {
         const std::int32_t *origin = cell(from);
-        std::copy(origin, origin + dimension_, key);
-        std::int32_t &c = key[joint];
+        std::copy(origin, origin + dimension_, out);
+        std::int32_t &c = out[joint];
         if (cellsPerTurn_[joint] > 0)
         {
             c = (c + steps) % cellsPerTurn_[joint];
             if (c < 0)
                 c += cellsPerTurn_[joint];
+            return true;
         }
-        else
-            c += steps;
-        __builtin_prefetch(table_.data() + (hash(key) & (table_.count() - 1)));
+        c += steps;
+        return c >= minCell_[joint] && c <= maxCell_[joint];
     }
 
     StateId JointLattice::addOffGrid(const double *v)

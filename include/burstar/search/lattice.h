@@ -117,6 +117,8 @@ namespace burstar
         // Identity::FirstState: target_ becomes from's values moved along joint; false outside the limits.
         bool moveTarget(StateId from, std::size_t joint, double displacement);
         void keyOf(const double *values, std::int32_t *key) const;
+        // Anchored grid: the cell `steps` cells from `from` along `joint` in out; false when that leaves the limits.
+        bool movedCell(StateId from, std::size_t joint, std::int32_t steps, std::int32_t *out) const;
         // Anchored grid: the joint values of a cell.
         void valuesOfCell(const std::int32_t *key, double *out) const;
         std::uint64_t hash(const std::int32_t *cell) const;
