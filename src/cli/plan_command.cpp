@@ -1,5 +1,6 @@
 // burstar plan: solve one problem with one planner and print the result as JSON.
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -99,7 +100,7 @@ namespace burstar::cli
             for (unsigned int run = 0; run < runs; ++run)
             {
                 if (seeded)
-                    planner.params().setParam("seed", std::to_string(std::stoul(seed) + 1 + run));
+                    planner.params().setParam("seed", std::to_string(std::uint32_t(std::stoul(seed) + 1 + run)));
                 setup.solve(ob::timedPlannerTerminationCondition(timeLimit));
                 setup.clear();
             }
