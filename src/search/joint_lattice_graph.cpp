@@ -179,8 +179,20 @@ namespace burstar
     {
         if (to == terminal_)
             return 0.0;
-        const double *a = lattice_.values(from);
-        const double *b = lattice_.values(to);
+        return edgeCost(lattice_.values(from), lattice_.values(to));
+    }
+
+    double JointLatticeGraph::moveCost(StateId from, StateId to) const
+    {
+        // On the anchored grid `to`'s values are where the move ends, bit for bit: reading them there spares a
+        // cache miss on a state seen long ago. The authors' lattice keeps a cell's first values instead.
+        if (keepsFirstState())
+            return edgeCost(from, to);
+        return edgeCost(lattice_.values(from), moveEnd_.data());
+    }
+
+    double JointLatticeGraph::edgeCost(const double *a, const double *b) const
+    {
         if (options_.edgeCost == EdgeCost::Euclidean)
             return distance(a, b);
         double cells = 0.0;
@@ -325,7 +337,7 @@ namespace burstar
                 if (goal != kNoState)
                     next = goal;
             }
-            out.push_back({next, edgeCost(state, next)});
+            out.push_back({next, moveCost(state, next)});
         }
         if (!options_.goalConnectionFirst)
             connectToGoals(state, out);
@@ -372,7 +384,7 @@ namespace burstar
         {
             const unsigned known = knownPrimitive(from, 2 * move.joint + (move.steps > 0 ? 0 : 1));
             if (known == 1)
-                out.push_back({to, edgeCost(from, to)});
+                out.push_back({to, moveCost(from, to)});
             if (known)
                 return;
         }
@@ -385,10 +397,10 @@ namespace burstar
         if (token == kCheckedEdge)
         {
             if (primitiveValid(from, to, move))
-                out.push_back({to, edgeCost(from, to)});
+                out.push_back({to, moveCost(from, to)});
             return;
         }
-        out.push_back({to, edgeCost(from, to), token});
+        out.push_back({to, moveCost(from, to), token});
     }
 
     void JointLatticeGraph::connectToGoalsLazily(StateId state, std::vector<Successor> &out)

@@ -90,6 +90,9 @@ namespace burstar
         std::uint64_t edgeChecks() const { return edgeChecks_; }
 
     private:
+        double edgeCost(const double *from, const double *to) const;
+        // edgeCost of the move successors() is looking at (its end in moveEnd_).
+        double moveCost(StateId from, StateId to) const;
         bool motionValid(const double *from, const double *to);
         bool primitiveValid(StateId from, StateId to, const Move &move);
         bool keepsFirstState() const { return options_.lattice == JointLattice::Identity::FirstState; }
