@@ -9,6 +9,8 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include "svg_plot.h"
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -21,17 +23,6 @@ namespace burstar::cli
         constexpr double kLine = 16.0;
         constexpr std::size_t kGhosts = 10;
         constexpr std::size_t kPathSamples = 400;
-
-        std::string escaped(const std::string &text)
-        {
-            std::string out;
-            for (const char c : text)
-                out += c == '<' ? std::string("&lt;") :
-                       c == '>' ? std::string("&gt;") :
-                       c == '&' ? std::string("&amp;") :
-                                  std::string(1, c);
-            return out;
-        }
     }  // namespace
 
     std::string renderRigidBodySvg(const OmplAppProblem &problem, const og::PathGeometric *path,
@@ -79,7 +70,7 @@ namespace burstar::cli
             << "fill=\"white\"/>\n";
         for (std::size_t i = 0; i < header.size(); ++i)
             svg << "<text x=\"" << kMargin << "\" y=\"" << kMargin + kLine * static_cast<double>(i)
-                << "\" font-family=\"sans-serif\" font-size=\"12\">" << escaped(header[i]) << "</text>\n";
+                << "\" font-family=\"sans-serif\" font-size=\"12\">" << escapeXml(header[i]) << "</text>\n";
         svg << "<rect x=\"" << kMargin << "\" y=\"" << top << "\" width=\"" << scale * (x1 - x0) << "\" height=\""
             << scale * (y1 - y0) << "\" fill=\"none\" stroke=\"#888\"/>\n";
         triangles(*problem.world, Eigen::Isometry3d::Identity(), "fill:#555;stroke:none");

@@ -207,32 +207,6 @@ namespace burstar::cli
             return samples;
         }
 
-        std::string escape(const std::string &text)
-        {
-            std::string out;
-            for (const char c : text)
-            {
-                switch (c)
-                {
-                    case '&':
-                        out += "&amp;";
-                        break;
-                    case '<':
-                        out += "&lt;";
-                        break;
-                    case '>':
-                        out += "&gt;";
-                        break;
-                    case '"':
-                        out += "&quot;";
-                        break;
-                    default:
-                        out += c;
-                }
-            }
-            return out;
-        }
-
         std::string number(double value, int digits = 3)
         {
             std::ostringstream text;
@@ -258,7 +232,7 @@ namespace burstar::cli
 
             void text(double x, double y, const std::string &content, const std::string &attributes = "")
             {
-                out_ << "<text x=\"" << x << "\" y=\"" << y << "\" " << attributes << ">" << escape(content)
+                out_ << "<text x=\"" << x << "\" y=\"" << y << "\" " << attributes << ">" << escapeXml(content)
                      << "</text>\n";
             }
             void circle(double x, double y, double r, const std::string &attributes)
@@ -532,6 +506,32 @@ namespace burstar::cli
                      "dark: states expanded before the first solution, light: later; orange: final path", small);
         }
     }  // namespace
+
+    std::string escapeXml(const std::string &text)
+    {
+        std::string out;
+        for (const char c : text)
+        {
+            switch (c)
+            {
+                case '&':
+                    out += "&amp;";
+                    break;
+                case '<':
+                    out += "&lt;";
+                    break;
+                case '>':
+                    out += "&gt;";
+                    break;
+                case '"':
+                    out += "&quot;";
+                    break;
+                default:
+                    out += c;
+            }
+        }
+        return out;
+    }
 
     bool isPlanarArm(const RobotModel &robot, const std::vector<double> &q)
     {

@@ -39,6 +39,9 @@ namespace burstar::cli
     /// and every prismatic joint's axis is perpendicular to it.
     bool isPlanarArm(const RobotModel &robot, const std::vector<double> &q);
 
+    /// text with the characters XML gives a meaning (& < > ") written as entities, for an SVG's text and attributes.
+    std::string escapeXml(const std::string &text);
+
     /// The picture as an SVG document. The top view is exact for planar arms; for any other robot it is the
     /// x-y projection of its 3-D geometry, and the picture says so.
     std::string renderPlanSvg(const PlanPicture &picture);

@@ -312,8 +312,7 @@ namespace burstar
         generator_.moves(q, lattice_, moves_);
         // Every move's hash slot is asked for at once, so that the lookups' cache misses overlap.
         for (const Move &move : moves_)
-            if (move.steps != 0)
-                lattice_.prefetchNeighbour(state, move.joint, move.steps);
+            lattice_.prefetchNeighbour(state, move.joint, move.steps);
         for (const Move &move : moves_)
         {
             StateId next = kNoState;

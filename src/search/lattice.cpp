@@ -169,16 +169,17 @@ namespace burstar
     JointLattice::Slots::Slots(std::size_t count) : count_(count)
     {
         const std::size_t bytes = count * sizeof(std::uint64_t);
-        slot_ = static_cast<std::uint64_t *>(mappedBytes(count) ? mapped_memory::map(bytes)
-                                                                : std::calloc(count, sizeof(std::uint64_t)));
+        slot_ = static_cast<std::uint64_t *>(mapped_memory::ownPages(bytes) ? mapped_memory::map(bytes)
+                                                                            : std::calloc(count, sizeof(std::uint64_t)));
         if (!slot_)
             throw std::bad_alloc();
     }
 
     JointLattice::Slots::~Slots()
     {
-        if (mappedBytes(count_))
-            mapped_memory::unmap(slot_, count_ * sizeof(std::uint64_t));
+        const std::size_t bytes = count_ * sizeof(std::uint64_t);
+        if (mapped_memory::ownPages(bytes))
+            mapped_memory::unmap(slot_, bytes);
         else
             std::free(slot_);
     }

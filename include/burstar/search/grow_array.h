@@ -15,9 +15,10 @@ namespace burstar
     /// The part of std::vector the search's per-state arrays use, for trivially copyable elements, grown without
     /// copying. A std::vector copies all its elements when it outgrows its capacity: for the lattice's hundreds of
     /// megabytes that is a pause of up to hundreds of milliseconds in one expansion, during which the search
-    /// cannot look at its termination condition. Small arrays live on the heap (realloc); from kMappedBytes on,
-    /// an array has pages of its own that mremap moves in microseconds (glibc's realloc does that only above a
-    /// threshold it raises at run time, to 32 MB). Elements are appended and removed at the end only.
+    /// cannot look at its termination condition. Small arrays live on the heap (realloc); from
+    /// mapped_memory::kOwnPagesBytes on, an array has pages of its own that mremap moves in microseconds (glibc's
+    /// realloc does that only above a threshold it raises at run time, to 32 MB). Elements are appended and
+    /// removed at the end only.
     template <typename T>
     class GrowArray
     {
@@ -111,9 +112,7 @@ namespace burstar
         }
 
     private:
-        static constexpr std::size_t kMappedBytes = std::size_t(1) << 20;
-
-        static bool mapped(std::size_t capacity) { return capacity * sizeof(T) >= kMappedBytes; }
+        static bool mapped(std::size_t capacity) { return mapped_memory::ownPages(capacity * sizeof(T)); }
 
         void reserveFor(std::size_t count)
         {
@@ -132,7 +131,7 @@ namespace burstar
             }
             else
             {
-                // From the heap to pages of its own: one copy, of less than kMappedBytes.
+                // From the heap to pages of its own: one copy, of less than kOwnPagesBytes.
                 grown = mapped_memory::map(bytes);
                 if (grown)
                 {

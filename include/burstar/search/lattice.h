@@ -106,7 +106,6 @@ namespace burstar
             const std::uint64_t *data() const { return slot_; }
 
         private:
-            static bool mappedBytes(std::size_t count) { return count * sizeof(std::uint64_t) >= (1u << 20); }
             std::uint64_t *slot_{nullptr};
             std::size_t count_{0};
         };

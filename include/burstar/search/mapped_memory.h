@@ -14,6 +14,10 @@ namespace burstar
     namespace mapped_memory
     {
         constexpr std::size_t kHugePageBytes = std::size_t(2) << 20;
+        /// From this size on an array or table gets pages of its own; below it the heap serves it better.
+        constexpr std::size_t kOwnPagesBytes = std::size_t(1) << 20;
+
+        inline bool ownPages(std::size_t bytes) { return bytes >= kOwnPagesBytes; }
 
         /// Advises huge pages for [data, data + bytes) if it is large enough; harmless where they are off.
         inline void adviseHugePages(void *data, std::size_t bytes)
