@@ -219,7 +219,7 @@ namespace burstar
         return si_->checkMotion(from_, to_);
     }
 
-    bool JointLatticeGraph::primitiveValid(StateId from, StateId to, const Move &move)
+    bool JointLatticeGraph::primitiveValid(StateId from, StateId to, const Move &move, const double *end)
     {
         const bool cacheable = (move.steps == 1 || move.steps == -1) && lattice_.dimension() <= 32;
         const unsigned forward = 2 * move.joint + (move.steps > 0 ? 0 : 1);
@@ -235,15 +235,13 @@ namespace burstar
         }
 
         const double *a = lattice_.values(from);
-        // The authors' lattice checks to where the move ends; burstar's ends at the neighbour's values.
-        const double *b = keepsFirstState() ? moveEnd_.data() : lattice_.values(to);
         if (move.certifiedPrefix > 0.0)
         {
             std::copy(a, a + lattice_.dimension(), prefixEnd_.begin());
             prefixEnd_[move.joint] += move.steps > 0 ? move.certifiedPrefix : -move.certifiedPrefix;
             a = prefixEnd_.data();
         }
-        const bool valid = motionValid(a, b);
+        const bool valid = motionValid(a, end);
 
         if (cacheable)
         {
@@ -328,7 +326,7 @@ namespace burstar
                 pushLazyPrimitive(state, next, move, out);
                 continue;
             }
-            if (!move.certified && !primitiveValid(state, next, move))
+            if (!move.certified && !primitiveValid(state, next, move, moveEnd_.data()))
                 continue;
             if (keepsFirstState())
             {
@@ -395,7 +393,7 @@ namespace burstar
         // A move the token cannot describe is checked now, as without lazy edges.
         if (token == kCheckedEdge)
         {
-            if (primitiveValid(from, to, move))
+            if (primitiveValid(from, to, move, moveEnd_.data()))
                 out.push_back({to, moveCost(from, to)});
             return;
         }
@@ -438,7 +436,7 @@ namespace burstar
                 Move move{joint, steps, false};
                 if (token & kPrefixedToken)
                     move.certifiedPrefix = prefixes_[prefixBlock_[from] - 1 + 2 * joint + (steps > 0 ? 0 : 1)];
-                return primitiveValid(from, to, move);
+                return primitiveValid(from, to, move, lattice_.values(to));
             }
             case kGoalEdge:
             {

@@ -94,7 +94,9 @@ namespace burstar
         // edgeCost of the move successors() is looking at (its end in moveEnd_).
         double moveCost(StateId from, StateId to) const;
         bool motionValid(const double *from, const double *to);
-        bool primitiveValid(StateId from, StateId to, const Move &move);
+        // end: where the move ends (the target's values on an anchored grid, bit for bit; the authors' lattice
+        // checks to there rather than to the values the target keeps).
+        bool primitiveValid(StateId from, StateId to, const Move &move, const double *end);
         bool keepsFirstState() const { return options_.lattice == JointLattice::Identity::FirstState; }
         // Lazy edges assume states are their cells' values: the authors' lattice checks every edge at once.
         bool lazy() const { return options_.lazyEdges && !keepsFirstState(); }
