@@ -232,6 +232,10 @@ namespace burstar
 
             successors_.clear();
             graph_.successors(state, successors_);
+            // The successors' nodes are asked for at once, so that their cache misses overlap.
+            for (const Successor &succ : successors_)
+                if (succ.state < nodes_.size())
+                    __builtin_prefetch(&nodes_[succ.state]);
             for (const Successor &succ : successors_)
             {
                 Node &next = node(succ.state);

@@ -63,19 +63,20 @@ namespace burstar
                 maxCell_[j] = std::int32_t(std::floor((joints.upper[j] - anchor[j]) / spacing_[j] + kCellSlack));
             }
         }
+        words_.clear();
         cells_.clear();
         values_.clear();
         onGrid_.clear();
         table_ = Slots(1024);
         oldTable_ = Slots();
         migrated_ = 0;
-        migrationEnd_ = 0;
         scratchCell_.assign(dimension_, 0);
         target_.assign(anchor, anchor + dimension_);
         bool created = false;
+        packed_ = identity_ == Identity::AnchoredGrid && packCells();
         if (identity_ == Identity::AnchoredGrid)
         {
-            findOrInsert(scratchCell_.data(), &created);
+            findOrInsert(packed_ ? keyOfWord(anchorWord()) : keyOfCell(scratchCell_.data()), &created);
             return;
         }
         // The authors' key grid (SMPL's ManipLattice): span / round(span / resolution) per bounded joint.
@@ -97,7 +98,42 @@ namespace burstar
             }
         }
         keyOf(anchor, scratchCell_.data());
-        findOrInsert(scratchCell_.data(), &created, anchor);
+        findOrInsert(keyOfCell(scratchCell_.data()), &created, anchor);
+    }
+
+    bool JointLattice::packCells()
+    {
+        wordShift_.assign(dimension_, 0);
+        wordMask_.assign(dimension_, 0);
+        unsigned bits = 0;
+        for (std::size_t j = 0; j < dimension_; ++j)
+        {
+            // The anchor's cell (0) lies in the range unless the anchor is outside the limits.
+            if (!joints_.wraps[j] && (minCell_[j] > 0 || maxCell_[j] < 0))
+                return false;
+            const std::uint64_t last = joints_.wraps[j] ? std::uint64_t(cellsPerTurn_[j] - 1)
+                                                        : std::uint64_t(std::int64_t(maxCell_[j]) - minCell_[j]);
+            unsigned width = 0;
+            while (width < 64 && (last >> width) != 0)
+                ++width;
+            if (width == 0)
+                continue;  // one cell: no bits (and no shift of 64)
+            if (bits + width > 64)
+                return false;
+            wordShift_[j] = bits;
+            wordMask_[j] = width == 64 ? ~0ull : (1ull << width) - 1;
+            bits += width;
+        }
+        return true;
+    }
+
+    std::uint64_t JointLattice::anchorWord() const
+    {
+        std::uint64_t word = 0;
+        for (std::size_t j = 0; j < dimension_; ++j)
+            if (!joints_.wraps[j])
+                word |= std::uint64_t(-std::int64_t(minCell_[j])) << wordShift_[j];
+        return word;
     }
 
     void JointLattice::keyOf(const double *values, std::int32_t *key) const
@@ -137,7 +173,7 @@ namespace burstar
             return kNoState;
         bool isNew = false;
         keyOf(target_.data(), scratchCell_.data());
-        const StateId id = findOrInsert(scratchCell_.data(), &isNew, target_.data());
+        const StateId id = findOrInsert(keyOfCell(scratchCell_.data()), &isNew, target_.data());
         if (created)
             *created = isNew;
         return id;
@@ -149,7 +185,7 @@ namespace burstar
             throw std::logic_error("JointLattice::insertState needs Identity::FirstState");
         bool created = false;
         keyOf(v, scratchCell_.data());
-        return findOrInsert(scratchCell_.data(), &created, v);
+        return findOrInsert(keyOfCell(scratchCell_.data()), &created, v);
     }
 
     std::uint64_t JointLattice::hash(const std::int32_t *cell) const
@@ -164,20 +200,31 @@ namespace burstar
         return h;
     }
 
+    // SplitMix64's finaliser: a bijection, so distinct words never share a hash.
+    std::uint64_t JointLattice::mix(std::uint64_t word)
+    {
+        word ^= word >> 30;
+        word *= 0xBF58476D1CE4E5B9ull;
+        word ^= word >> 27;
+        word *= 0x94D049BB133111EBull;
+        word ^= word >> 31;
+        return word;
+    }
+
     // Small tables from calloc; large ones in pages of their own, which need no clearing (calloc clears memory
     // it takes back from the heap, and glibc keeps freed tables of up to 32 MB on the heap).
     JointLattice::Slots::Slots(std::size_t count) : count_(count)
     {
-        const std::size_t bytes = count * sizeof(std::uint64_t);
-        slot_ = static_cast<std::uint64_t *>(mapped_memory::ownPages(bytes) ? mapped_memory::map(bytes)
-                                                                            : std::calloc(count, sizeof(std::uint64_t)));
+        const std::size_t bytes = count * sizeof(Slot);
+        slot_ = static_cast<Slot *>(mapped_memory::ownPages(bytes) ? mapped_memory::map(bytes)
+                                                                   : std::calloc(count, sizeof(Slot)));
         if (!slot_)
             throw std::bad_alloc();
     }
 
     JointLattice::Slots::~Slots()
     {
-        const std::size_t bytes = count_ * sizeof(std::uint64_t);
+        const std::size_t bytes = count_ * sizeof(Slot);
         if (mapped_memory::ownPages(bytes))
             mapped_memory::unmap(slot_, bytes);
         else
@@ -196,22 +243,20 @@ namespace burstar
         return *this;
     }
 
-    StateId JointLattice::find(const Slots &slots, const std::int32_t *key, std::uint64_t h,
-                               std::size_t *emptySlot) const
+    StateId JointLattice::find(const Slots &slots, const Key &key, std::size_t *emptySlot) const
     {
         const std::size_t mask = slots.count() - 1;
-        const std::uint64_t tag = h & ~0xFFFFFFFFull;
-        std::size_t slot = h & mask;
-        for (; slots[slot] != 0; slot = (slot + 1) & mask)
+        std::size_t slot = key.hash & mask;
+        for (; slots[slot].idPlusOne != 0; slot = (slot + 1) & mask)
         {
-            if ((slots[slot] & ~0xFFFFFFFFull) != tag)
+            if (slots[slot].word != key.word)
                 continue;
-            const StateId id = StateId((slots[slot] & 0xFFFFFFFFull) - 1);
-            const std::int32_t *stored = cell(id);
-            std::size_t j = 0;
-            while (j < dimension_ && stored[j] == key[j])
-                ++j;
-            if (j == dimension_)
+            const StateId id = StateId(slots[slot].idPlusOne - 1);
+            if (!key.cell)
+                return id;
+            // Joint-wise cells: the word is their hash, which another cell may share.
+            const std::int32_t *stored = &cells_[std::size_t(id) * dimension_];
+            if (std::equal(key.cell, key.cell + dimension_, stored))
                 return id;
         }
         if (emptySlot)
@@ -219,18 +264,18 @@ namespace burstar
         return kNoState;
     }
 
-    void JointLattice::place(StateId id)
+    void JointLattice::place(const Slot &moved)
     {
         const std::size_t mask = table_.count() - 1;
-        const std::uint64_t h = hash(cell(id));
-        std::size_t slot = h & mask;
-        while (table_[slot] != 0)
+        std::size_t slot = (packed_ ? mix(moved.word) : moved.word) & mask;
+        while (table_[slot].idPlusOne != 0)
             slot = (slot + 1) & mask;
-        table_[slot] = slotOf(id, h);
+        table_[slot] = moved;
     }
 
     // Rehashing millions of states at once would stall the search for a quarter of a second: the new table
-    // takes them over a few per insertion instead, long before it is full in its turn.
+    // takes them over a few per insertion instead, long before it is full in its turn (it grows at twice the
+    // states, a quarter of the old table's slots later).
     void JointLattice::startGrowth()
     {
         while (oldTable_.count() != 0)
@@ -238,44 +283,45 @@ namespace burstar
         oldTable_ = std::move(table_);
         table_ = Slots(2 * oldTable_.count());
         migrated_ = 0;
-        migrationEnd_ = StateId(size_);
     }
 
     void JointLattice::migrateSome()
     {
         if (oldTable_.count() == 0)
             return;
-        for (int moved = 0; moved < 4 && migrated_ < migrationEnd_; ++moved, ++migrated_)
-            if (onGrid_[migrated_])
-                place(migrated_);
-        if (migrated_ == migrationEnd_)
+        for (int moved = 0; moved < 8 && migrated_ < oldTable_.count(); ++moved, ++migrated_)
+            if (oldTable_[migrated_].idPlusOne != 0)
+                place(oldTable_[migrated_]);
+        if (migrated_ == oldTable_.count())
             oldTable_ = Slots();
     }
 
-    StateId JointLattice::findOrInsert(const std::int32_t *key, bool *created, const double *v)
+    StateId JointLattice::findOrInsert(const Key &key, bool *created, const double *v)
     {
         migrateSome();
         std::size_t slot = 0;
-        const std::uint64_t h = hash(key);
-        StateId found = find(table_, key, h, &slot);
+        StateId found = find(table_, key, &slot);
         if (found == kNoState && oldTable_.count() != 0)
-            found = find(oldTable_, key, h, nullptr);
+            found = find(oldTable_, key, nullptr);
         if (found != kNoState)
         {
             *created = false;
             return found;
         }
         const auto id = StateId(size_++);
-        cells_.insert(cells_.end(), key, key + dimension_);
+        if (key.cell)
+            cells_.insert(cells_.end(), key.cell, key.cell + dimension_);
+        else
+            words_.push_back(key.word);
         if (v)
             values_.insert(values_.end(), v, v + dimension_);
         else
         {
             values_.resize(values_.size() + dimension_);
-            valuesOfCell(key, values_.end() - dimension_);
+            valuesOfKey(key, values_.end() - dimension_);
         }
         onGrid_.push_back(1);
-        table_[slot] = slotOf(id, h);
+        table_[slot] = {key.word, id + 1u, 0u};
         if (2 * size_ > table_.count())
             startGrowth();
         *created = true;
@@ -290,41 +336,101 @@ namespace burstar
             const double length = double(steps < 0 ? -steps : steps) * spacing_[joint];
             return displaced(from, joint, steps < 0 ? -length : length, created);
         }
-        if (!movedCell(from, joint, steps, scratchCell_.data()))
-            return kNoState;
+        Key key{};
+        if (packed_)
+        {
+            std::uint64_t word = 0;
+            if (!movedWord(words_[from], joint, steps, &word))
+                return kNoState;
+            key = keyOfWord(word);
+        }
+        else
+        {
+            if (!movedCell(from, joint, steps, scratchCell_.data()))
+                return kNoState;
+            key = keyOfCell(scratchCell_.data());
+        }
         bool isNew = false;
-        const StateId id = findOrInsert(scratchCell_.data(), &isNew);
+        const StateId id = findOrInsert(key, &isNew);
         if (created)
             *created = isNew;
         // The values follow from the cell, as findOrInsert made them: computing them again costs less than
         // reading them back from a state the cache has long lost.
-        valuesOfCell(scratchCell_.data(), target_.data());
+        valuesOfKey(key, target_.data());
         return id;
     }
 
-    void JointLattice::valuesOfCell(const std::int32_t *key, double *out) const
+    void JointLattice::valuesOfCell(const std::int32_t *cell, double *out) const
     {
         for (std::size_t j = 0; j < dimension_; ++j)
         {
-            double value = anchor_[j] + key[j] * spacing_[j];
+            double value = anchor_[j] + cell[j] * spacing_[j];
             if (joints_.wraps[j])
                 value = std::remainder(value, kTwoPi);
             out[j] = value;
         }
     }
 
+    // The same arithmetic as valuesOfCell, so that both give the same values bit for bit.
+    void JointLattice::valuesOfWord(std::uint64_t word, double *out) const
+    {
+        for (std::size_t j = 0; j < dimension_; ++j)
+        {
+            const auto cell = std::int32_t(std::int64_t(word >> wordShift_[j] & wordMask_[j]) + minCell_[j]);
+            double value = anchor_[j] + cell * spacing_[j];
+            if (joints_.wraps[j])
+                value = std::remainder(value, kTwoPi);
+            out[j] = value;
+        }
+    }
+
+    void JointLattice::valuesOfKey(const Key &key, double *out) const
+    {
+        if (key.cell)
+            valuesOfCell(key.cell, out);
+        else
+            valuesOfWord(key.word, out);
+    }
+
     void JointLattice::prefetchNeighbour(StateId from, std::size_t joint, std::int32_t steps) const
     {
         if (identity_ != Identity::AnchoredGrid || steps == 0)
             return;
-        std::int32_t key[kMaxPrefetchDimension];
-        if (dimension_ <= kMaxPrefetchDimension && movedCell(from, joint, steps, key))
-            __builtin_prefetch(table_.data() + (hash(key) & (table_.count() - 1)));
+        if (packed_)
+        {
+            std::uint64_t word = 0;
+            if (movedWord(words_[from], joint, steps, &word))
+                __builtin_prefetch(table_.data() + (mix(word) & (table_.count() - 1)));
+            return;
+        }
+        std::int32_t cell[kMaxPrefetchDimension];
+        if (dimension_ <= kMaxPrefetchDimension && movedCell(from, joint, steps, cell))
+            __builtin_prefetch(table_.data() + (hash(cell) & (table_.count() - 1)));
+    }
+
+    bool JointLattice::movedWord(std::uint64_t word, std::size_t joint, std::int32_t steps, std::uint64_t *out) const
+    {
+        const std::uint64_t mask = wordMask_[joint];
+        std::int64_t c = std::int64_t(word >> wordShift_[joint] & mask);
+        if (cellsPerTurn_[joint] > 0)
+        {
+            c = (c + steps) % cellsPerTurn_[joint];
+            if (c < 0)
+                c += cellsPerTurn_[joint];
+        }
+        else
+        {
+            c += steps;
+            if (c < 0 || c > std::int64_t(maxCell_[joint]) - minCell_[joint])
+                return false;
+        }
+        *out = (word & ~(mask << wordShift_[joint])) | std::uint64_t(c) << wordShift_[joint];
+        return true;
     }
 
     bool JointLattice::movedCell(StateId from, std::size_t joint, std::int32_t steps, std::int32_t *out) const
     {
-        const std::int32_t *origin = cell(from);
+        const std::int32_t *origin = &cells_[std::size_t(from) * dimension_];
         std::copy(origin, origin + dimension_, out);
         std::int32_t &c = out[joint];
         if (cellsPerTurn_[joint] > 0)
@@ -341,7 +447,10 @@ namespace burstar
     StateId JointLattice::addOffGrid(const double *v)
     {
         const auto id = StateId(size_++);
-        cells_.insert(cells_.end(), dimension_, 0);
+        if (packed_)
+            words_.push_back(0);
+        else
+            cells_.insert(cells_.end(), dimension_, 0);
         values_.insert(values_.end(), v, v + dimension_);
         onGrid_.push_back(0);
         return id;
@@ -351,7 +460,8 @@ namespace burstar
     {
         if (size_ == 0)
             return 0.0;
-        const double perState = double(dimension_) * (sizeof(std::int32_t) + sizeof(double)) + sizeof(char);
-        return perState + double((table_.count() + oldTable_.count()) * sizeof(std::uint64_t)) / double(size_);
+        const double cell = packed_ ? double(sizeof(std::uint64_t)) : double(dimension_ * sizeof(std::int32_t));
+        const double perState = cell + double(dimension_ * sizeof(double)) + sizeof(char);
+        return perState + double((table_.count() + oldTable_.count()) * sizeof(Slot)) / double(size_);
     }
 }  // namespace burstar

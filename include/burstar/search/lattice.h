@@ -16,7 +16,9 @@ namespace burstar
     /// Storage is flat (cells and joint values in contiguous arrays) with an open-addressing hash from cells
     /// to ids: inserting a state costs no allocation beyond amortised growth of those arrays. Neither growth
     /// stalls an insertion: the arrays grow by remapping (GrowArray) and a full hash table moves its states to
-    /// its successor a few per insertion.
+    /// its successor a few per insertion. Where every cell of the grid fits in one 64-bit word (7 joints of
+    /// up to 512 cells, say), a state's cell is kept as that word, and its hash slot holds it: finding a state
+    /// reads its slot only, not the state (a cache miss per lookup in a lattice of millions).
     ///
     /// With Identity::FirstState the lattice is the authors' (SMPL's ManipLattice, emulated): a move of `steps`
     /// cells adds steps * spacing to the joint values of the state it starts from; the result is identified by
@@ -55,10 +57,11 @@ namespace burstar
         const Joints &joints() const { return joints_; }
         Identity identity() const { return identity_; }
 
-        /// Joint values and cell of a state; the cell of an off-grid state is meaningless.
+        /// Joint values of a state.
         const double *values(StateId id) const { return &values_[std::size_t(id) * dimension_]; }
-        const std::int32_t *cell(StateId id) const { return &cells_[std::size_t(id) * dimension_]; }
         bool onGrid(StateId id) const { return onGrid_[id] != 0; }
+        /// Whether cells are kept as single words (see the class comment); else as joint-wise cells, found by hash.
+        bool packsCells() const { return packed_; }
 
         /// The grid state `steps` cells from `from` along `joint` (from must be on the grid). Returns kNoState
         /// when the move leaves the joint limits; *created tells whether the state is new.
@@ -85,11 +88,17 @@ namespace burstar
         double bytesPerState() const;
 
     private:
-        /// Hash slots, 0 when empty, else id + 1 in the low 32 bits and the high 32 bits of the cell's hash
-        /// above them: a probe that meets another cell's slot tells it from the tag, without reading that
-        /// state's cell (a cache miss per probe in a lattice of millions). A new table costs nothing to clear:
-        /// small ones come from calloc, large ones are pages of their own (mapped_memory.h), the system's zero
-        /// pages until written. The count is a power of two.
+        /// Open-addressing hash slots of 16 bytes, all zero when empty: the cell's word where cells are packed,
+        /// else the cell's 64-bit hash, and the state's id + 1. A probe that meets another cell's slot tells it
+        /// from the word, without reading that state. A new table costs nothing to clear: small ones come from
+        /// calloc, large ones are pages of their own (mapped_memory.h), the system's zero pages until written.
+        /// The count is a power of two.
+        struct Slot
+        {
+            std::uint64_t word;
+            std::uint32_t idPlusOne;
+            std::uint32_t unused;
+        };
         class Slots
         {
         public:
@@ -101,31 +110,52 @@ namespace burstar
             Slots(const Slots &) = delete;
             Slots &operator=(const Slots &) = delete;
             std::size_t count() const { return count_; }
-            std::uint64_t &operator[](std::size_t i) { return slot_[i]; }
-            std::uint64_t operator[](std::size_t i) const { return slot_[i]; }
-            const std::uint64_t *data() const { return slot_; }
+            Slot &operator[](std::size_t i) { return slot_[i]; }
+            const Slot &operator[](std::size_t i) const { return slot_[i]; }
+            const Slot *data() const { return slot_; }
 
         private:
-            std::uint64_t *slot_{nullptr};
+            Slot *slot_{nullptr};
             std::size_t count_{0};
         };
-        static std::uint64_t slotOf(StateId id, std::uint64_t hash) { return (hash & ~0xFFFFFFFFull) | (id + 1ull); }
 
-        // values: the joint values of a new state; null to compute them from the cell (anchored grid).
-        StateId findOrInsert(const std::int32_t *cell, bool *created, const double *values = nullptr);
+        // A cell as the table knows it: its word (the packed cell, or the hash of the joint-wise cell in
+        // `cell`), and the hash that places it.
+        struct Key
+        {
+            std::uint64_t word;
+            std::uint64_t hash;
+            const std::int32_t *cell;  ///< joint-wise cells only
+        };
+        static std::uint64_t mix(std::uint64_t word);
+        std::uint64_t hash(const std::int32_t *cell) const;
+        Key keyOfCell(const std::int32_t *cell) const
+        {
+            const std::uint64_t h = hash(cell);
+            return {h, h, cell};
+        }
+        Key keyOfWord(std::uint64_t word) const { return {word, mix(word), nullptr}; }
+
+        StateId findOrInsert(const Key &key, bool *created, const double *values = nullptr);
+        /// The state with this key in slots, or kNoState and (emptySlot) where it would go.
+        StateId find(const Slots &slots, const Key &key, std::size_t *emptySlot) const;
+        void place(const Slot &slot);
+        void startGrowth();
+        void migrateSome();
+
         // Identity::FirstState: target_ becomes from's values moved along joint; false outside the limits.
         bool moveTarget(StateId from, std::size_t joint, double displacement);
         void keyOf(const double *values, std::int32_t *key) const;
-        // Anchored grid: the cell `steps` cells from `from` along `joint` in out; false when that leaves the limits.
+        // Anchored grid: the cell (word) `steps` cells from `from` along `joint`; false when that leaves the limits.
         bool movedCell(StateId from, std::size_t joint, std::int32_t steps, std::int32_t *out) const;
+        bool movedWord(std::uint64_t word, std::size_t joint, std::int32_t steps, std::uint64_t *out) const;
         // Anchored grid: the joint values of a cell.
-        void valuesOfCell(const std::int32_t *key, double *out) const;
-        std::uint64_t hash(const std::int32_t *cell) const;
-        /// The state with this cell (whose hash is h) in slots, or kNoState and (emptySlot) where it would go.
-        StateId find(const Slots &slots, const std::int32_t *cell, std::uint64_t h, std::size_t *emptySlot) const;
-        void place(StateId id);
-        void startGrowth();
-        void migrateSome();
+        void valuesOfCell(const std::int32_t *cell, double *out) const;
+        void valuesOfWord(std::uint64_t word, double *out) const;
+        void valuesOfKey(const Key &key, double *out) const;
+        // Whether every cell of the anchored grid fits in a word; if so, lays out the words.
+        bool packCells();
+        std::uint64_t anchorWord() const;  ///< packed cells: the anchor's word
 
         Joints joints_;
         Identity identity_{Identity::AnchoredGrid};
@@ -138,14 +168,17 @@ namespace burstar
         std::vector<std::int32_t> cellsPerTurn_;  ///< wrapping joints only, else 0
         std::vector<std::int32_t> minCell_;       ///< cell range inside the limits, non-wrapping joints
         std::vector<std::int32_t> maxCell_;
+        bool packed_{false};
+        std::vector<unsigned> wordShift_;         ///< packed cells: where each joint's cell - minCell sits
+        std::vector<std::uint64_t> wordMask_;     ///< packed cells: its bits, before the shift
         // Per-state arrays grow without copying (GrowArray): a copy of this size would stall the search.
-        GrowArray<std::int32_t> cells_;
+        GrowArray<std::uint64_t> words_;          ///< packed cells: each state's word
+        GrowArray<std::int32_t> cells_;           ///< cells not packed: each state's cell
         GrowArray<double> values_;
         GrowArray<char> onGrid_;
         Slots table_;
         Slots oldTable_;           ///< while growing: the table before, whose states move to table_
-        StateId migrated_{0};      ///< states below this have moved (or are not on the grid)
-        StateId migrationEnd_{0};  ///< the states of oldTable_ are those below this
+        std::size_t migrated_{0};  ///< slots of oldTable_ below this have moved to table_
         std::vector<std::int32_t> scratchCell_;
         std::vector<double> target_;
     };
