@@ -308,19 +308,34 @@ namespace burstar
         moves_.clear();
         const double *q = lattice_.values(state);
         generator_.moves(q, lattice_, moves_);
-        // Every move's hash slot is asked for at once, so that the lookups' cache misses overlap.
+        // Every move's hash slot is asked for at once, so that the lookups' cache misses overlap; then every
+        // move's state, and the primitive cache's entries of those its checks will mark, before any check.
         for (const Move &move : moves_)
             lattice_.prefetchNeighbour(state, move.joint, move.steps);
-        for (const Move &move : moves_)
+        const std::size_t n = lattice_.dimension();
+        moveTargets_.resize(moves_.size());
+        moveEnds_.resize(moves_.size() * n);
+        for (std::size_t k = 0; k < moves_.size(); ++k)
         {
+            const Move &move = moves_[k];
             StateId next = kNoState;
             if (move.steps != 0)
                 next = lattice_.neighbour(state, move.joint, move.steps);
             else if (keepsFirstState())
                 next = lattice_.displaced(state, move.joint, move.displacement);
+            moveTargets_[k] = next;
+            std::copy(lattice_.target(), lattice_.target() + n, moveEnds_.begin() + std::ptrdiff_t(k * n));
+            if (next != kNoState && !move.certified && next < primitiveKnown_.size())
+                __builtin_prefetch(&primitiveKnown_[next]);
+        }
+        for (std::size_t k = 0; k < moves_.size(); ++k)
+        {
+            const Move &move = moves_[k];
+            StateId next = moveTargets_[k];
             if (next == kNoState)
                 continue;
-            std::copy(lattice_.target(), lattice_.target() + lattice_.dimension(), moveEnd_.begin());
+            std::copy(moveEnds_.begin() + std::ptrdiff_t(k * n), moveEnds_.begin() + std::ptrdiff_t((k + 1) * n),
+                      moveEnd_.begin());
             if (!move.certified && lazy())
             {
                 pushLazyPrimitive(state, next, move, out);

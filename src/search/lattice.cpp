@@ -350,13 +350,13 @@ namespace burstar
                 return kNoState;
             key = keyOfCell(scratchCell_.data());
         }
+        // The values follow from the cell: computing them costs less than reading them back from a state the
+        // cache has long lost, and a new state takes them.
+        valuesOfKey(key, target_.data());
         bool isNew = false;
-        const StateId id = findOrInsert(key, &isNew);
+        const StateId id = findOrInsert(key, &isNew, target_.data());
         if (created)
             *created = isNew;
-        // The values follow from the cell, as findOrInsert made them: computing them again costs less than
-        // reading them back from a state the cache has long lost.
-        valuesOfKey(key, target_.data());
         return id;
     }
 
@@ -400,7 +400,13 @@ namespace burstar
         {
             std::uint64_t word = 0;
             if (movedWord(words_[from], joint, steps, &word))
-                __builtin_prefetch(table_.data() + (mix(word) & (table_.count() - 1)));
+            {
+                const std::uint64_t h = mix(word);
+                __builtin_prefetch(table_.data() + (h & (table_.count() - 1)));
+                // While a table grows, a state not yet moved is found in the one before.
+                if (oldTable_.count() != 0)
+                    __builtin_prefetch(oldTable_.data() + (h & (oldTable_.count() - 1)));
+            }
             return;
         }
         std::int32_t cell[kMaxPrefetchDimension];

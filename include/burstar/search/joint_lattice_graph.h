@@ -136,6 +136,8 @@ namespace burstar
         std::vector<double> degreeSpacing_;  ///< EdgeCost::AuthorsL1 cell size per joint
         std::vector<double> weight_;         ///< per joint, what distance() multiplies its difference by
         std::vector<Move> moves_;
+        std::vector<StateId> moveTargets_;  ///< per move of moves_: its state, or kNoState
+        std::vector<double> moveEnds_;      ///< per move of moves_: where it ends (JointLattice::target())
         ompl::base::State *from_;
         ompl::base::State *to_;
         double *fromValues_{nullptr};  ///< from_'s and to_'s values when the space is a plain RealVectorStateSpace
