@@ -1,5 +1,7 @@
 #include "joint_sweep.h"
 
+#include "burstar/robot/sine_cosine.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -326,7 +328,9 @@ namespace burstar
                 if (!translate && !sweep.turnReady[i])
                 {
                     // Rodrigues: c I + s [u]x + (1 - c) u u^T.
-                    const double c = std::cos(offset), s = std::sin(offset), t = 1.0 - c;
+                    double s = 0.0, c = 1.0;
+                    sineCosine(offset, s, c);
+                    const double t = 1.0 - c;
                     const double ux = direction.x(), uy = direction.y(), uz = direction.z();
                     turn << c + t * ux * ux, t * ux * uy - s * uz, t * ux * uz + s * uy,
                             t * uy * ux + s * uz, c + t * uy * uy, t * uy * uz - s * ux,

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "burstar/robot/robot_model.h"
+#include "burstar/robot/sine_cosine.h"
 
 namespace burstar
 {
@@ -135,12 +136,7 @@ namespace burstar
 
     void KinematicChain::forward(const double *q, Eigen::Isometry3d *poses) const
     {
-        const auto turn = [q](std::size_t j, double &c, double &s)
-        {
-            // Side by side, so that the compiler makes one sincos call of them.
-            c = std::cos(q[j]);
-            s = std::sin(q[j]);
-        };
+        const auto turn = [q](std::size_t j, double &c, double &s) { sineCosine(q[j], s, c); };
         placeFrom(0, q, turn, poses);
     }
 
@@ -166,12 +162,7 @@ namespace burstar
                 continue;
             state.jointValues[j] = q[j];
             if (revolute_[j])
-            {
-                // Side by side, so that the compiler makes one sincos call of them.
-                const double c = std::cos(q[j]), s = std::sin(q[j]);
-                state.cosine[j] = c;
-                state.sine[j] = s;
-            }
+                sineCosine(q[j], state.sine[j], state.cosine[j]);
             firstLink = std::min<std::size_t>(firstLink, jointLink_[j]);
         }
         const double *cosine = state.cosine.data(), *sine = state.sine.data();
