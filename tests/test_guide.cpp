@@ -410,6 +410,39 @@ TEST_F(GuideTest, GuidesOnThePandaAreFreeOfWorldAndSelfContact)
     }
 }
 
+TEST_F(GuideTest, ShortcutsAlongStraightSpinesAreFree)
+{
+    // A connect's spines towards one target continue one another; a shortcut along them is taken unchecked.
+    // Every edge of the returned paths re-checked densely (world and self-collision).
+    std::vector<std::pair<std::string, burstar::PlanningProblem>> problems;
+    for (const char *scene : {"box_panda", "bookshelf_small_panda", "table_pick_panda", "table_under_pick_panda"})
+        problems.emplace_back(scene, burstar_test::loadPanda(scene));
+    for (int dof : {2, 7})
+        for (int scene = 1; scene <= 3; ++scene)
+            problems.emplace_back(std::to_string(dof) + "-DoF scene " + std::to_string(scene),
+                                  burstar_test::loadPlanar(dof, scene));
+    std::size_t merged = 0;
+    for (auto &[name, problem] : problems)
+        for (std::uint32_t seed = 1; seed <= 4; ++seed)
+        {
+            SCOPED_TRACE(name + " seed " + std::to_string(seed));
+            const auto si = problem.setup->getSpaceInformation();
+            si->setup();
+            burstar::GuideTree tree(si, problem.checker->jointMap(), seed, {});
+            const auto path = tree.solve(problem.start, problem.goal, [] { return false; });
+            ASSERT_FALSE(path.empty());
+            merged += tree.statistics().straightShortcuts;
+            for (std::size_t i = 0; i + 1 < path.size(); ++i)
+            {
+                std::vector<double> delta(path[i].size());
+                for (std::size_t j = 0; j < delta.size(); ++j)
+                    delta[j] = path[i + 1][j] - path[i][j];
+                ASSERT_TRUE(denselyFree(*problem.checker, path[i], delta, 1.0)) << "edge " << i;
+            }
+        }
+    EXPECT_GT(merged, 0u) << "no straight shortcut: they went untested";
+}
+
 namespace
 {
     // A generic provider: a point in R^n among balls. Each coordinate moves the point at unit speed, and no

@@ -405,10 +405,53 @@ namespace burstar
         return path;
     }
 
+    bool GuideTree::between(const double *a, const double *b, const double *c)
+    {
+        // b lies on the segment a -> c, as the motion validator interpolates it, to within kStraight: robot
+        // points then move by at most the robot's reach times that, far below the certificates' slack (1e-9).
+        constexpr double kStraight = 1e-12;
+        toMiddle_.resize(n_);
+        toEnd_.resize(n_);
+        difference(a, b, toMiddle_.data());
+        difference(a, c, toEnd_.data());
+        const double along = std::inner_product(toMiddle_.begin(), toMiddle_.end(), toEnd_.begin(), 0.0);
+        const double squared = std::inner_product(toEnd_.begin(), toEnd_.end(), toEnd_.begin(), 0.0);
+        if (!(along > 0.0 && along < squared))
+            return false;
+        const double s = along / squared;
+        double off = 0.0;
+        for (std::size_t j = 0; j < n_; ++j)
+            off = std::max(off, std::abs(toMiddle_[j] - s * toEnd_[j]));
+        return off <= kStraight;
+    }
+
+    std::vector<std::size_t> GuideTree::straightRuns(const std::vector<std::vector<double>> &path)
+    {
+        // Edge k (waypoint k -> k + 1) continues the run of edge k - 1 when both are spines and the run's first
+        // waypoint, waypoint k and waypoint k + 1 lie on one line.
+        const std::size_t edges = path.empty() ? 0 : path.size() - 1;
+        std::vector<std::size_t> run(edges);
+        std::iota(run.begin(), run.end(), std::size_t(0));
+        if (certifiedEdges_.size() != edges)
+            return run;
+        std::size_t first = 0;  // the first waypoint of edge k - 1's run
+        for (std::size_t k = 1; k < edges; ++k)
+        {
+            if (certifiedEdges_[k] && certifiedEdges_[k - 1] &&
+                between(path[first].data(), path[k].data(), path[k + 1].data()))
+                run[k] = run[k - 1];
+            else
+                first = k;
+        }
+        return run;
+    }
+
     void GuideTree::shortcut(std::vector<std::vector<double>> &path, const std::function<bool()> &stop)
     {
         // The waypoints' reports: the trees' where they queried the node, else queried on first use.
         pathReports_.resize(path.size(), nullptr);
+        if (options_.shortcutAttempts == 0 || path.size() < 3)
+            return;
         std::deque<ClearanceReport> queried;
         const auto reportAt = [&](std::size_t i) -> const ClearanceReport &
         {
@@ -424,6 +467,10 @@ namespace burstar
         std::vector<std::size_t> number(path.size());
         std::iota(number.begin(), number.end(), std::size_t(0));
         std::unordered_set<std::uint64_t> blocked;
+        // A shortcut inside a straight run of spines is those spines: free without a check. A shortcut that is
+        // not becomes an edge of a run of its own.
+        std::vector<std::size_t> run = straightRuns(path);
+        std::size_t nextRun = run.size();
         // stop is polled between attempts: the motion checks of long segments add up to tens of milliseconds,
         // and a stop request must not wait for them.
         for (unsigned int k = 0; k < options_.shortcutAttempts && path.size() > 2 && !stop(); ++k)
@@ -437,13 +484,17 @@ namespace burstar
             const std::uint64_t pair = std::uint64_t(number[i]) << 32 | std::uint64_t(number[j]);
             if (blocked.count(pair))
                 continue;
+            const bool straight = run[i] == run[j - 1];
             bool valid;
-            if (!certificate_)
+            if (straight)
+            {
+                valid = true;
+                ++statistics_.straightShortcuts;
+            }
+            else if (!certificate_)
                 valid = motionValid(path[i].data(), path[j].data());
             else
-            {
                 valid = segmentFree(path[i].data(), &reportAt(i), true, path[j].data(), &reportAt(j), true);
-            }
             if (!valid)
                 blocked.insert(pair);
             else
@@ -452,6 +503,9 @@ namespace burstar
                 path.erase(path.begin() + first, path.begin() + last);
                 number.erase(number.begin() + first, number.begin() + last);
                 pathReports_.erase(pathReports_.begin() + first, pathReports_.begin() + last);
+                run.erase(run.begin() + first, run.begin() + last);
+                if (!straight)
+                    run[i] = nextRun++;
             }
         }
     }

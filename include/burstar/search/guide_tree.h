@@ -60,6 +60,7 @@ namespace burstar
             double spineLength{0.0};  ///< their total length (rad)
             std::size_t checkedSteps{0};
             std::size_t certifiedMotions{0};  ///< motions found free by spines alone, without a motion check
+            std::size_t straightShortcuts{0};  ///< shortcuts along spines in one straight line, taken unchecked
         };
 
         GuideTree(const ompl::base::SpaceInformationPtr &si, const JointVectorMap &map, std::uint32_t seed,
@@ -117,6 +118,11 @@ namespace burstar
         std::vector<std::vector<double>> join(const Tree &fromStart, std::size_t a, const Tree &fromGoal,
                                               std::size_t b);
         void shortcut(std::vector<std::vector<double>> &path, const std::function<bool()> &stop);
+        // Per edge of the path: its straight run, a label shared by consecutive spines that continue one another
+        // in one line (a connect's spines towards one target); any other edge has a label of its own.
+        std::vector<std::size_t> straightRuns(const std::vector<std::vector<double>> &path);
+        // Whether b lies on the segment a -> c (to within far less than the certificates' slack).
+        bool between(const double *a, const double *b, const double *c);
 
         ompl::base::SpaceInformationPtr si_;
         const JointVectorMap &map_;
@@ -132,6 +138,7 @@ namespace burstar
         double minimumStep_;
         std::vector<double> sample_, target_, delta_, step_, query_;
         std::vector<double> walkDelta_, walkState_, walkStep_;
+        std::vector<double> toMiddle_, toEnd_;
         ClearanceReport walkReport_[2];
         ClearanceReport scratchReport_;
         std::vector<const ClearanceReport *> pathReports_;  ///< per waypoint of the path: its report, if queried
