@@ -410,10 +410,11 @@ TEST_F(GuideTest, GuidesOnThePandaAreFreeOfWorldAndSelfContact)
     }
 }
 
-TEST_F(GuideTest, ShortcutsAlongStraightSpinesAreFree)
+TEST_F(GuideTest, ShortcutsAlongStraightSpinesAndCutCornersAreFree)
 {
-    // A connect's spines towards one target continue one another; a shortcut along them is taken unchecked.
-    // Every edge of the returned paths re-checked densely (world and self-collision).
+    // A connect's spines towards one target continue one another; a shortcut along them is taken unchecked. Cut
+    // corners keep parts of the edges they cut. Every edge of the returned paths re-checked densely (world and
+    // self-collision).
     std::vector<std::pair<std::string, burstar::PlanningProblem>> problems;
     for (const char *scene : {"box_panda", "bookshelf_small_panda", "table_pick_panda", "table_under_pick_panda"})
         problems.emplace_back(scene, burstar_test::loadPanda(scene));
@@ -421,7 +422,7 @@ TEST_F(GuideTest, ShortcutsAlongStraightSpinesAreFree)
         for (int scene = 1; scene <= 3; ++scene)
             problems.emplace_back(std::to_string(dof) + "-DoF scene " + std::to_string(scene),
                                   burstar_test::loadPlanar(dof, scene));
-    std::size_t merged = 0;
+    std::size_t merged = 0, corners = 0;
     for (auto &[name, problem] : problems)
         for (std::uint32_t seed = 1; seed <= 4; ++seed)
         {
@@ -432,6 +433,7 @@ TEST_F(GuideTest, ShortcutsAlongStraightSpinesAreFree)
             const auto path = tree.solve(problem.start, problem.goal, [] { return false; });
             ASSERT_FALSE(path.empty());
             merged += tree.statistics().straightShortcuts;
+            corners += tree.statistics().cornersCut;
             for (std::size_t i = 0; i + 1 < path.size(); ++i)
             {
                 std::vector<double> delta(path[i].size());
@@ -441,6 +443,7 @@ TEST_F(GuideTest, ShortcutsAlongStraightSpinesAreFree)
             }
         }
     EXPECT_GT(merged, 0u) << "no straight shortcut: they went untested";
+    EXPECT_GT(corners, 0u) << "no corner cut: they went untested";
 }
 
 namespace
@@ -704,6 +707,7 @@ TEST_F(GuideTest, TheSearchFollowsAGuideThatLeavesTheCageAndComesBack)
     const auto &map = problem.checker->jointMap();
     burstar::GuideTree::Options checkedOnly;
     checkedOnly.useBurs = false;
+    checkedOnly.cutCorners = false;  // as issue 9's guide was made
     burstar::GuideTree tree(si, map, 1, checkedOnly);
     const auto guide = tree.solve(problem.start, problem.goal, [] { return false; });
     ASSERT_EQ(guide.size(), 10u) << "not issue 9's guide: the test would prove nothing";

@@ -508,6 +508,35 @@ namespace burstar
                     run[i] = nextRun++;
             }
         }
+        if (options_.cutCorners)
+            cutCornersOf(path, stop);
+    }
+
+    void GuideTree::cutCornersOf(std::vector<std::vector<double>> &path, const std::function<bool()> &stop)
+    {
+        std::vector<double> p(n_), q(n_), toward(n_);
+        for (std::size_t k = 1; k + 1 < path.size() && !stop(); ++k)
+        {
+            const std::vector<double> &corner = path[k];
+            bool cut = false;
+            for (double t = 0.5; t > 0.1 && !cut; t *= 0.5)
+            {
+                difference(corner.data(), path[k - 1].data(), toward.data());
+                advance(corner.data(), toward.data(), t, p.data());
+                difference(corner.data(), path[k + 1].data(), toward.data());
+                advance(corner.data(), toward.data(), t, q.data());
+                cut = certificate_ ? segmentFree(p.data(), nullptr, true, q.data(), nullptr, true)
+                                   : motionValid(p.data(), q.data());
+            }
+            if (!cut)
+                continue;
+            ++statistics_.cornersCut;
+            path[k] = p;
+            path.insert(path.begin() + std::ptrdiff_t(k) + 1, q);
+            pathReports_[k] = nullptr;
+            pathReports_.insert(pathReports_.begin() + std::ptrdiff_t(k) + 1, nullptr);
+            ++k;
+        }
     }
 
     std::vector<std::vector<double>> findGuidePath(const ob::SpaceInformationPtr &si, const JointVectorMap &map,

@@ -42,6 +42,9 @@ namespace burstar
             unsigned int connectSteps{50};
             std::size_t maxIterations{200000};
             unsigned int shortcutAttempts{100};
+            /// After the shortcuts, each corner of the path replaced by the chord between points halfway (else a
+            /// quarter of the way) along its two edges, where that chord is free.
+            bool cutCorners{true};
             bool useBurs{true};  ///< false: the checked RRT-Connect tree even where burs could be grown
             /// Certifying a motion by spines from both ends: at most this many further spines (each a distance
             /// query) per end, and none once a spine was shorter than walkMinimum (rad).
@@ -60,6 +63,7 @@ namespace burstar
             double spineLength{0.0};  ///< their total length (rad)
             std::size_t checkedSteps{0};
             std::size_t certifiedMotions{0};  ///< motions found free by spines alone, without a motion check
+            std::size_t cornersCut{0};
             std::size_t straightShortcuts{0};  ///< shortcuts along spines in one straight line, taken unchecked
         };
 
@@ -70,7 +74,7 @@ namespace burstar
         GuideTree &operator=(const GuideTree &) = delete;
 
         /// A collision-free path from start to goal, or empty when none was found before stop() said stop or
-        /// maxIterations ran out. Shortcut unless shortcutAttempts is 0.
+        /// maxIterations ran out. Shortcut (and its corners cut, with cutCorners) unless shortcutAttempts is 0.
         std::vector<std::vector<double>> solve(const std::vector<double> &start, const std::vector<double> &goal,
                                                const std::function<bool()> &stop);
 
@@ -118,6 +122,8 @@ namespace burstar
         std::vector<std::vector<double>> join(const Tree &fromStart, std::size_t a, const Tree &fromGoal,
                                               std::size_t b);
         void shortcut(std::vector<std::vector<double>> &path, const std::function<bool()> &stop);
+        // Each corner between two edges replaced by the chord between their midpoints, where that is free.
+        void cutCornersOf(std::vector<std::vector<double>> &path, const std::function<bool()> &stop);
         // Per edge of the path: its straight run, a label shared by consecutive spines that continue one another
         // in one line (a connect's spines towards one target); any other edge has a label of its own.
         std::vector<std::size_t> straightRuns(const std::vector<std::vector<double>> &path);
