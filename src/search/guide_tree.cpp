@@ -129,6 +129,12 @@ namespace burstar
             out[j] = std::uniform_real_distribution<double>(map_.lower()[j], map_.upper()[j])(rng_);
     }
 
+    bool GuideTree::stateValid(const double *q)
+    {
+        map_.fromVector(q, a_);
+        return si_->isValid(a_);
+    }
+
     bool GuideTree::motionValid(const double *p, const double *q)
     {
         map_.fromVector(p, a_);
@@ -525,8 +531,9 @@ namespace burstar
                 advance(corner.data(), toward.data(), t, p.data());
                 difference(corner.data(), path[k + 1].data(), toward.data());
                 advance(corner.data(), toward.data(), t, q.data());
+                // p becomes a waypoint: the motion validator assumes its first state valid, so p is checked.
                 cut = certificate_ ? segmentFree(p.data(), nullptr, true, q.data(), nullptr, true)
-                                   : motionValid(p.data(), q.data());
+                                   : stateValid(p.data()) && motionValid(p.data(), q.data());
             }
             if (!cut)
                 continue;

@@ -98,6 +98,7 @@ namespace burstar
         void difference(const double *from, const double *to, double *out) const;
         void advance(const double *q, const double *delta, double t, double *out) const;
         void sampleState(double *out);
+        bool stateValid(const double *q);
         bool motionValid(const double *p, const double *q);
         // The motion p -> q certified by spines from both ends (reports given or null: that end is not walked
         // from), the rest checked.
