@@ -690,6 +690,37 @@ TEST_F(GuideTest, GuideSpinesSetsTheSpinesPerBurOfThePlannersGuide)
     EXPECT_EQ(planner->getGuideSpines(), 2u);
 }
 
+TEST_F(GuideTest, GuideCornersTurnsTheGuidesCornerCutsOnAndOff)
+{
+    // guide_corners reaches the planner's guide tree: with it off the planner's guide is the tree's without cuts,
+    // with it on (the default) corners are cut on this problem.
+    auto problem = burstar_test::loadPanda("bookshelf_small_panda");
+    const auto si = problem.setup->getSpaceInformation();
+    si->setup();
+    for (const bool corners : {true, false})
+    {
+        SCOPED_TRACE(corners ? "corners cut" : "corners kept");
+        burstar::GuideTree::Options options;
+        options.cutCorners = corners;
+        burstar::GuideTree tree(si, problem.checker->jointMap(), 2, options);
+        tree.solve(problem.start, problem.goal, [] { return false; });
+        EXPECT_EQ(tree.statistics().cornersCut > 0, corners);
+
+        auto planner = std::make_shared<burstar::BurARAstar>(si);
+        if (!corners)
+            ASSERT_TRUE(planner->params().setParam("guide_corners", "0"));
+        EXPECT_EQ(planner->getGuideCorners(), corners);
+        ASSERT_TRUE(planner->params().setParam("seed", "2"));
+        planner->setRepairTime(0.0);
+        problem.setup->setPlanner(planner);
+        problem.setup->setup();
+        ASSERT_EQ(problem.setup->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(planner->guideStatistics().cornersCut, tree.statistics().cornersCut);
+        EXPECT_EQ(planner->guideStatistics().nodes, tree.statistics().nodes);
+        problem.setup->clear();
+    }
+}
+
 TEST_F(GuideTest, TheSearchFollowsAGuideThatLeavesTheCageAndComesBack)
 {
     // tests/data/guide/cage_near_12.yaml: issue 9's guide tree (the checked RRT-Connect, seed 1) leaves the cage and

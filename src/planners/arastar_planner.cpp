@@ -81,6 +81,9 @@ namespace burstar
             *this, "guide_spines", [this](unsigned int spines) { setGuideSpines(spines); },
             [this] { return getGuideSpines(); }, 1u, "1:1:16");
         planner_params::declareTrueFalse(
+            *this, "guide_corners", [this](bool enabled) { setGuideCorners(enabled); },
+            [this] { return getGuideCorners(); });
+        planner_params::declareTrueFalse(
             *this, "publish_guide", [this](bool enabled) { setPublishGuide(enabled); },
             [this] { return getPublishGuide(); });
         planner_params::declareWholeNumber<unsigned int>(
@@ -396,6 +399,7 @@ namespace burstar
             const auto stop = [&] { return ptc() || secondsSince(started) >= limit; };
             GuideTree::Options options;
             options.spines = guideSpines_;
+            options.cutCorners = guideCorners_;
             GuideTree tree(searchSi_, *searchMap_, seed_, options);
             guide_ = tree.solve(startValues_, targets_.front(), stop);
             guideStatistics_ = tree.statistics();

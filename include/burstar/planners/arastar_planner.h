@@ -90,6 +90,10 @@ namespace burstar
         /// query and grow larger trees.
         void setGuideSpines(unsigned int spines);
         unsigned int getGuideSpines() const { return guideSpines_; }
+        /// Whether the guide path's corners are cut after its shortcuts (GuideTree::Options::cutCorners; true by
+        /// default): shorter guides for a few more checks.
+        void setGuideCorners(bool enabled) { guideCorners_ = enabled; }
+        bool getGuideCorners() const { return guideCorners_; }
         /// true (the default): the guide path is the first solution, published as soon as it is found.
         /// false: the first solution is the search's own; the guide is published only when a run would
         /// otherwise end without a solution (time up, memory limit, lattice exhausted).
@@ -271,6 +275,7 @@ namespace burstar
         unsigned int seed_{1};
         double guideTimeLimit_{std::numeric_limits<double>::infinity()};  ///< guide_time; inf: until the solve stops
         unsigned int guideSpines_{GuideTree::Options().spines};  ///< guide_spines
+        bool guideCorners_{GuideTree::Options().cutCorners};      ///< guide_corners
         double guideTime_{0.0};
         std::size_t guideWaypoints_{0};
         double experienceWeightUsed_{0.0};  ///< ε_E of the last guide, raised from experienceWeight_ if needed
