@@ -79,7 +79,7 @@ namespace burstar
                              "0.1:0.1:600.");
         planner_params::declareWholeNumber<unsigned int>(
             *this, "guide_spines", [this](unsigned int spines) { setGuideSpines(spines); },
-            [this] { return getGuideSpines(); }, 1u, "1:1:16");
+            [this] { return getGuideSpines(); }, 1u, "1:1:64");
         planner_params::declareTrueFalse(
             *this, "guide_corners", [this](bool enabled) { setGuideCorners(enabled); },
             [this] { return getGuideCorners(); });
