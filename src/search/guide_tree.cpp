@@ -56,6 +56,8 @@ namespace burstar
       , walkDelta_(n_)
       , walkState_(n_)
       , walkStep_(n_)
+      , toMiddle_(n_)
+      , toEnd_(n_)
     {
         // OMPL's RRTConnect default range: a fifth of the space's largest extent.
         range_ = 0.2 * si->getMaximumExtent();
@@ -416,8 +418,6 @@ namespace burstar
         // b lies on the segment a -> c, as the motion validator interpolates it, to within kStraight: robot
         // points then move by at most the robot's reach times that, far below the certificates' slack (1e-9).
         constexpr double kStraight = 1e-12;
-        toMiddle_.resize(n_);
-        toEnd_.resize(n_);
         difference(a, b, toMiddle_.data());
         difference(a, c, toEnd_.data());
         const double along = std::inner_product(toMiddle_.begin(), toMiddle_.end(), toEnd_.begin(), 0.0);
@@ -520,17 +520,17 @@ namespace burstar
 
     void GuideTree::cutCornersOf(std::vector<std::vector<double>> &path, const std::function<bool()> &stop)
     {
-        std::vector<double> p(n_), q(n_), toward(n_);
+        std::vector<double> p(n_), q(n_), back(n_), ahead(n_);
         for (std::size_t k = 1; k + 1 < path.size() && !stop(); ++k)
         {
             const std::vector<double> &corner = path[k];
+            difference(corner.data(), path[k - 1].data(), back.data());
+            difference(corner.data(), path[k + 1].data(), ahead.data());
             bool cut = false;
             for (double t = 0.5; t > 0.1 && !cut; t *= 0.5)
             {
-                difference(corner.data(), path[k - 1].data(), toward.data());
-                advance(corner.data(), toward.data(), t, p.data());
-                difference(corner.data(), path[k + 1].data(), toward.data());
-                advance(corner.data(), toward.data(), t, q.data());
+                advance(corner.data(), back.data(), t, p.data());
+                advance(corner.data(), ahead.data(), t, q.data());
                 // p becomes a waypoint: the motion validator assumes its first state valid, so p is checked.
                 cut = certificate_ ? segmentFree(p.data(), nullptr, true, q.data(), nullptr, true)
                                    : stateValid(p.data()) && motionValid(p.data(), q.data());

@@ -100,7 +100,7 @@ namespace burstar
         guideCount_ = 0;
         primitiveKnown_.clear();
         prefixEnd_.assign(map_.size(), 0.0);
-        moveEnd_.assign(map_.size(), 0.0);
+        insertedValues_.assign(map_.size(), 0.0);
         prefixBlock_.clear();
         prefixes_.clear();
         rejoinKnown_.clear();
@@ -182,13 +182,13 @@ namespace burstar
         return edgeCost(lattice_.values(from), lattice_.values(to));
     }
 
-    double JointLatticeGraph::moveCost(StateId from, StateId to) const
+    double JointLatticeGraph::moveCost(StateId from, StateId to, const double *end) const
     {
         // On the anchored grid `to`'s values are where the move ends, bit for bit: reading them there spares a
         // cache miss on a state seen long ago. The authors' lattice keeps a cell's first values instead.
         if (keepsFirstState())
             return edgeCost(from, to);
-        return edgeCost(lattice_.values(from), moveEnd_.data());
+        return edgeCost(lattice_.values(from), end);
     }
 
     double JointLatticeGraph::edgeCost(const double *a, const double *b) const
@@ -274,8 +274,8 @@ namespace burstar
                     // SMPL makes the key cell of every successor, the goal's too: a later move into that cell
                     // finds the goal's values there.
                     const double *goal = lattice_.values(targets_[t]);
-                    std::copy(goal, goal + lattice_.dimension(), moveEnd_.begin());
-                    lattice_.insertState(moveEnd_.data());
+                    std::copy(goal, goal + lattice_.dimension(), insertedValues_.begin());
+                    lattice_.insertState(insertedValues_.data());
                 }
             }
             if (known == kConnected)
@@ -334,22 +334,21 @@ namespace burstar
             StateId next = moveTargets_[k];
             if (next == kNoState)
                 continue;
-            std::copy(moveEnds_.begin() + std::ptrdiff_t(k * n), moveEnds_.begin() + std::ptrdiff_t((k + 1) * n),
-                      moveEnd_.begin());
+            const double *end = moveEnds_.data() + k * n;
             if (!move.certified && lazy())
             {
-                pushLazyPrimitive(state, next, move, out);
+                pushLazyPrimitive(state, next, move, end, out);
                 continue;
             }
-            if (!move.certified && !primitiveValid(state, next, move, moveEnd_.data()))
+            if (!move.certified && !primitiveValid(state, next, move, end))
                 continue;
             if (keepsFirstState())
             {
-                const StateId goal = targetAt(moveEnd_.data());
+                const StateId goal = targetAt(end);
                 if (goal != kNoState)
                     next = goal;
             }
-            out.push_back({next, moveCost(state, next)});
+            out.push_back({next, moveCost(state, next, end)});
         }
         if (!options_.goalConnectionFirst)
             connectToGoals(state, out);
@@ -388,7 +387,7 @@ namespace burstar
         return kept == move.certifiedPrefix;
     }
 
-    void JointLatticeGraph::pushLazyPrimitive(StateId from, StateId to, const Move &move,
+    void JointLatticeGraph::pushLazyPrimitive(StateId from, StateId to, const Move &move, const double *end,
                                               std::vector<Successor> &out)
     {
         const bool single = move.steps == 1 || move.steps == -1;
@@ -396,7 +395,7 @@ namespace burstar
         {
             const unsigned known = knownPrimitive(from, 2 * move.joint + (move.steps > 0 ? 0 : 1));
             if (known == 1)
-                out.push_back({to, moveCost(from, to)});
+                out.push_back({to, moveCost(from, to, end)});
             if (known)
                 return;
         }
@@ -408,11 +407,11 @@ namespace burstar
         // A move the token cannot describe is checked now, as without lazy edges.
         if (token == kCheckedEdge)
         {
-            if (primitiveValid(from, to, move, moveEnd_.data()))
-                out.push_back({to, moveCost(from, to)});
+            if (primitiveValid(from, to, move, end))
+                out.push_back({to, moveCost(from, to, end)});
             return;
         }
-        out.push_back({to, moveCost(from, to), token});
+        out.push_back({to, moveCost(from, to, end), token});
     }
 
     void JointLatticeGraph::connectToGoalsLazily(StateId state, std::vector<Successor> &out)

@@ -337,19 +337,8 @@ namespace burstar
             return displaced(from, joint, steps < 0 ? -length : length, created);
         }
         Key key{};
-        if (packed_)
-        {
-            std::uint64_t word = 0;
-            if (!movedWord(words_[from], joint, steps, &word))
-                return kNoState;
-            key = keyOfWord(word);
-        }
-        else
-        {
-            if (!movedCell(from, joint, steps, scratchCell_.data()))
-                return kNoState;
-            key = keyOfCell(scratchCell_.data());
-        }
+        if (!movedKey(from, joint, steps, scratchCell_.data(), &key))
+            return kNoState;
         // The values follow from the cell: computing them costs less than reading them back from a state the
         // cache has long lost, and a new state takes them.
         valuesOfKey(key, target_.data());
@@ -394,24 +383,33 @@ namespace burstar
 
     void JointLattice::prefetchNeighbour(StateId from, std::size_t joint, std::int32_t steps) const
     {
-        if (identity_ != Identity::AnchoredGrid || steps == 0)
+        if (identity_ != Identity::AnchoredGrid || steps == 0 || (!packed_ && dimension_ > kMaxPrefetchDimension))
             return;
+        std::int32_t cell[kMaxPrefetchDimension];
+        Key key{};
+        if (!movedKey(from, joint, steps, cell, &key))
+            return;
+        __builtin_prefetch(table_.data() + (key.hash & (table_.count() - 1)));
+        // While a table grows, a state not yet moved is found in the one before.
+        if (oldTable_.count() != 0)
+            __builtin_prefetch(oldTable_.data() + (key.hash & (oldTable_.count() - 1)));
+    }
+
+    bool JointLattice::movedKey(StateId from, std::size_t joint, std::int32_t steps, std::int32_t *cell,
+                                Key *key) const
+    {
         if (packed_)
         {
             std::uint64_t word = 0;
-            if (movedWord(words_[from], joint, steps, &word))
-            {
-                const std::uint64_t h = mix(word);
-                __builtin_prefetch(table_.data() + (h & (table_.count() - 1)));
-                // While a table grows, a state not yet moved is found in the one before.
-                if (oldTable_.count() != 0)
-                    __builtin_prefetch(oldTable_.data() + (h & (oldTable_.count() - 1)));
-            }
-            return;
+            if (!movedWord(words_[from], joint, steps, &word))
+                return false;
+            *key = keyOfWord(word);
+            return true;
         }
-        std::int32_t cell[kMaxPrefetchDimension];
-        if (dimension_ <= kMaxPrefetchDimension && movedCell(from, joint, steps, cell))
-            __builtin_prefetch(table_.data() + (hash(cell) & (table_.count() - 1)));
+        if (!movedCell(from, joint, steps, cell))
+            return false;
+        *key = keyOfCell(cell);
+        return true;
     }
 
     bool JointLattice::movedWord(std::uint64_t word, std::size_t joint, std::int32_t steps, std::uint64_t *out) const

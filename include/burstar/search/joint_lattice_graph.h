@@ -91,8 +91,8 @@ namespace burstar
 
     private:
         double edgeCost(const double *from, const double *to) const;
-        // edgeCost of the move successors() is looking at (its end in moveEnd_).
-        double moveCost(StateId from, StateId to) const;
+        // edgeCost of a move of successors(), which ends at `end` (JointLattice::target() when it was made).
+        double moveCost(StateId from, StateId to, const double *end) const;
         bool motionValid(const double *from, const double *to);
         // end: where the move ends (the target's values on an anchored grid, bit for bit; the authors' lattice
         // checks to there rather than to the values the target keeps).
@@ -106,7 +106,8 @@ namespace burstar
         void followGuide(StateId state, std::vector<Successor> &out);
         bool isGuide(StateId state) const { return state >= firstGuide_ && state - firstGuide_ < guideCount_; }
         // Lazy edges: each gives the edge checked when its answer is already known, pending otherwise.
-        void pushLazyPrimitive(StateId from, StateId to, const Move &move, std::vector<Successor> &out);
+        void pushLazyPrimitive(StateId from, StateId to, const Move &move, const double *end,
+                               std::vector<Successor> &out);
         void connectToGoalsLazily(StateId state, std::vector<Successor> &out);
         void pushLazyRejoin(StateId from, StateId waypoint, std::vector<Successor> &out);
         /// The primitive cache's entry of a single-cell move from a state: 0 unknown, 1 valid, 2 blocked.
@@ -143,7 +144,8 @@ namespace burstar
         double *fromValues_{nullptr};  ///< from_'s and to_'s values when the space is a plain RealVectorStateSpace
         double *toValues_{nullptr};
         std::vector<double> prefixEnd_;
-        std::vector<double> moveEnd_;  ///< where the move being looked at ends (JointLattice::target())
+        /// A copy of the values insertState() is given: it may move the lattice's own values while it inserts.
+        std::vector<double> insertedValues_;
         /// Lazy edges: per state, 0 or 1 + the offset in prefixes_ of its single-cell moves' certified prefixes
         /// (+j0, -j0, +j1, ...; NaN where none is kept), which pending edges out of it refer to. A kept prefix is
         /// never changed, so a pending edge is checked as the move that made it.

@@ -146,7 +146,9 @@ namespace burstar
         // Identity::FirstState: target_ becomes from's values moved along joint; false outside the limits.
         bool moveTarget(StateId from, std::size_t joint, double displacement);
         void keyOf(const double *values, std::int32_t *key) const;
-        // Anchored grid: the cell (word) `steps` cells from `from` along `joint`; false when that leaves the limits.
+        // Anchored grid: the key of the cell `steps` cells from `from` along `joint` (joint-wise cells are made in
+        // `cell`, dimension() long); false when that leaves the limits.
+        bool movedKey(StateId from, std::size_t joint, std::int32_t steps, std::int32_t *cell, Key *key) const;
         bool movedCell(StateId from, std::size_t joint, std::int32_t steps, std::int32_t *out) const;
         bool movedWord(std::uint64_t word, std::size_t joint, std::int32_t steps, std::uint64_t *out) const;
         // Anchored grid: the joint values of a cell.
