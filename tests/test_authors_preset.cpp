@@ -182,28 +182,29 @@ TEST_F(AuthorsPreset, TheFirstStateLatticeKeepsTheFirstValuesOfEveryKeyCell)
     const double start[] = {0.5, -0.3};
     lattice.reset(joints, start, 8 * kDegree, JointLattice::Identity::FirstState, kDegree);
     ASSERT_EQ(lattice.size(), 1u);
+    std::vector<double> buffer(2);
     bool created = false;
     const StateId plus = lattice.neighbour(0, 0, 1, &created);
     EXPECT_TRUE(created);
-    EXPECT_DOUBLE_EQ(lattice.values(plus)[0], 0.5 + 8 * kDegree);
+    EXPECT_DOUBLE_EQ(lattice.values(plus, buffer.data())[0], 0.5 + 8 * kDegree);
     EXPECT_DOUBLE_EQ(lattice.target()[0], 0.5 + 8 * kDegree);
     // Back again: the start's cell, with the start's values, whatever the rounding of the way back.
     const StateId back = lattice.neighbour(plus, 0, -1, &created);
     EXPECT_FALSE(created);
     EXPECT_EQ(back, 0u);
-    EXPECT_EQ(lattice.values(back)[0], 0.5);
+    EXPECT_EQ(lattice.values(back, buffer.data())[0], 0.5);
     // A displacement inside the same 1-degree cell finds the state there, and reports where it went.
     const StateId near = lattice.displaced(0, 1, 0.2 * kDegree, &created);
     EXPECT_FALSE(created);
     EXPECT_EQ(near, 0u);
     EXPECT_DOUBLE_EQ(lattice.target()[1], -0.3 + 0.2 * kDegree);
-    EXPECT_EQ(lattice.values(near)[1], -0.3);
+    EXPECT_EQ(lattice.values(near, buffer.data())[1], -0.3);
     // A value inserted first keeps its cell: a later move into it finds those values.
     const double goal[] = {0.5 + 16 * kDegree + 0.3 * kDegree, -0.3};
     const StateId goalCell = lattice.insertState(goal);
     const StateId two = lattice.neighbour(plus, 0, 1, &created);
     EXPECT_EQ(two, goalCell);
-    EXPECT_EQ(lattice.values(two)[0], goal[0]);
+    EXPECT_EQ(lattice.values(two, buffer.data())[0], goal[0]);
     // The limits: no state beyond them.
     const double high[] = {3.1, 0.0};
     lattice.reset(joints, high, 8 * kDegree, JointLattice::Identity::FirstState, kDegree);

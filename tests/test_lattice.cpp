@@ -74,8 +74,12 @@ namespace
         StateId at = 0;
         std::size_t blocked = 0;
         std::size_t revisits = 0;
-        const StateId offGrid = lattice.addOffGrid(grid.anchor.data());
-        cellOf.emplace_back();  // the off-grid state has no cell
+        // Off-grid states keep their values (an index in place of a cell): one before the walk, more during it.
+        std::map<StateId, std::vector<double>> offGrid;
+        std::vector<double> offValues = grid.anchor;
+        offGrid[lattice.addOffGrid(offValues.data())] = offValues;
+        cellOf.emplace_back();  // an off-grid state has no cell
+        std::vector<double> buffer(dimension);
         for (int step = 0; step < 300000; ++step)
         {
             const std::size_t joint = random() % dimension;
@@ -100,7 +104,7 @@ namespace
                 continue;
             }
             ASSERT_NE(next, kNoState) << "step " << step;
-            ASSERT_NE(next, offGrid);
+            ASSERT_EQ(offGrid.count(next), 0u);
             const auto found = known.find(cell);
             if (found == known.end())
             {
@@ -120,21 +124,35 @@ namespace
                 double value = grid.anchor[j] + cell[j] * lattice.spacing(j);
                 if (grid.joints.wraps[j])
                     value = std::remainder(value, 2.0 * M_PI);
-                ASSERT_EQ(lattice.values(next)[j], value) << "step " << step << ", joint " << j;
+                ASSERT_EQ(lattice.values(next, buffer.data())[j], value) << "step " << step << ", joint " << j;
                 ASSERT_EQ(lattice.target()[j], value) << "step " << step << ", joint " << j;
             }
             ASSERT_TRUE(lattice.onGrid(next));
             // A random walk that wanders off keeps revisiting little: restart it from a random known state now
             // and then, so that lookups of states made long ago are exercised as well.
             at = step % 97 == 0 ? StateId(random() % lattice.size()) : next;
-            if (at == offGrid)
+            if (offGrid.count(at))
                 at = 0;
+            if (step % 10007 == 0)
+            {
+                for (double &v : offValues)
+                    v += 0.001;
+                offGrid[lattice.addOffGrid(offValues.data())] = offValues;
+                cellOf.emplace_back();
+            }
         }
         EXPECT_GT(lattice.size(), 20000u) << "the walk should make tables grow several times";
         EXPECT_GT(revisits, 10000u);
         EXPECT_GT(blocked, 100u);
-        EXPECT_EQ(lattice.size(), known.size() + 1);
-        EXPECT_FALSE(lattice.onGrid(offGrid));
+        EXPECT_EQ(lattice.size(), known.size() + offGrid.size());
+        for (const auto &[id, values] : offGrid)
+        {
+            EXPECT_FALSE(lattice.onGrid(id));
+            std::fill(buffer.begin(), buffer.end(), -1.0);
+            lattice.copyValues(id, buffer.data());
+            EXPECT_EQ(buffer, values) << "off-grid state " << id;
+        }
+        EXPECT_GT(offGrid.size(), 20u);
     }
 
     INSTANTIATE_TEST_SUITE_P(PackedAndHashed, WalkTest, ::testing::Values(3, 7, 12, 14, 20));

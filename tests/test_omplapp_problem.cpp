@@ -265,6 +265,11 @@ TEST_F(OmplAppCli, PlanConfigSolvesAnSe2AndAnSe3ProblemAndPrintsTheSpacesValues)
         const std::string text = burstar_test::readWholeFile(json);
         EXPECT_NE(text.find("\"solved\": true"), std::string::npos) << text;
         EXPECT_NE(text.find("\"planner\": \"" + planner + "\""), std::string::npos) << text;
+        // ARA* planners say how large their lattice grew: at least the start and the goal.
+        const auto states = text.find("\"lattice_states\": ");
+        EXPECT_EQ(states != std::string::npos, planner == "BurARAstar") << text;
+        if (states != std::string::npos)
+            EXPECT_GE(std::stoul(text.substr(states + 18)), 2ul) << text;
         // The first state is the start, with the space's width of values.
         const auto path = text.find("\"path\": [");
         ASSERT_NE(path, std::string::npos);

@@ -55,8 +55,8 @@ namespace burstar::micro
             const std::size_t stride = std::max<std::size_t>(1, order.size() / kKeptStates);
             for (std::size_t i = 0; i < order.size(); i += stride)
             {
-                const double *q = graph.lattice().values(order[i]);
-                scenario->states.emplace_back(q, q + graph.lattice().dimension());
+                scenario->states.emplace_back(graph.lattice().dimension());
+                graph.lattice().copyValues(order[i], scenario->states.back().data());
             }
             return scenario;
         }

@@ -42,7 +42,8 @@ namespace burstar::cli
             "Solves one planning problem and prints a JSON object:\n"
             "  {\"planner\", \"status\", \"solved\", \"first_solution_time\", \"first_solution_expansions\",\n"
             "   \"final_expansions\", \"final_epsilon\", \"state_checks\", \"distance_queries\",\n"
-            "   ARA* planners only: \"guide_time\", \"search_solution_time\", \"search_solution_expansions\";\n"
+            "   ARA* planners only: \"guide_time\", \"search_solution_time\", \"search_solution_expansions\",\n"
+            "   \"lattice_states\";\n"
             "   BurARAstar only: \"bur_spine_moves\", \"bur_spine_cells\", \"bur_fallback_moves\",\n"
             "   \"bur_layer_evaluations\", \"bur_layered_spines\", \"bur_layer_cells\";\n"
             "   \"path_length\", \"path\": [[q...], ...]}\n"
@@ -274,6 +275,7 @@ namespace burstar::cli
                     json.value(static_cast<unsigned long long>(arastar->searchSolutionExpansions()));
                 else
                     json.null();
+                json.member("lattice_states", static_cast<unsigned long long>(arastar->latticeStates()));
             }
             json.member("state_checks", static_cast<unsigned long long>(collisionChecks));
             json.member("distance_queries", static_cast<unsigned long long>(distanceQueries));

@@ -488,10 +488,17 @@ namespace burstar
 
     std::shared_ptr<og::PathGeometric> ARAStarPlanner::searchPath() const
     {
-        std::vector<const double *> waypoints;
+        const JointLattice &lattice = graph_->lattice();
+        std::vector<std::vector<double>> values;
         for (const StateId id : search_->path())
             if (!graph_->isTerminal(id))
-                waypoints.push_back(graph_->lattice().values(id));
+            {
+                values.emplace_back(lattice.dimension());
+                lattice.copyValues(id, values.back().data());
+            }
+        std::vector<const double *> waypoints;
+        for (const auto &v : values)
+            waypoints.push_back(v.data());
         return pathThrough(waypoints);
     }
 
@@ -683,8 +690,8 @@ namespace burstar
             return states;
         for (const StateId id : search_->expansionSequence())
         {
-            const double *v = graph_->lattice().values(id);
-            states.emplace_back(v, v + graph_->lattice().dimension());
+            states.emplace_back(graph_->lattice().dimension());
+            graph_->lattice().copyValues(id, states.back().data());
         }
         return states;
     }
@@ -696,8 +703,8 @@ namespace burstar
             return states;
         for (const StateId id : search_->expansionOrder())
         {
-            const double *v = graph_->lattice().values(id);
-            states.emplace_back(v, v + graph_->lattice().dimension());
+            states.emplace_back(graph_->lattice().dimension());
+            graph_->lattice().copyValues(id, states.back().data());
         }
         return states;
     }

@@ -96,7 +96,8 @@ namespace burstar
         for (const StateId target : graph_.goalTargets())
             if (target == state)
                 return 0.0;
-        const double *q = graph_.lattice().values(state);
+        values_.resize(dimension_);
+        const double *q = graph_.lattice().values(state, values_.data());
         double best = std::numeric_limits<double>::infinity();
         for (std::size_t i = 0; i < remaining_.size(); ++i)
         {

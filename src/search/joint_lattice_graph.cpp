@@ -90,8 +90,12 @@ namespace burstar
         lattice_.reset(joints, start, options.resolution, options.lattice, kDegree);
 
         targets_.clear();
+        targetValues_.clear();
         for (const auto &goal : goals)
+        {
             targets_.push_back(lattice_.addOffGrid(goal.data()));
+            targetValues_.insert(targetValues_.end(), goal.begin(), goal.end());
+        }
         const bool needTerminal = targets_.size() != 1 || inGoalRegion_;
         terminal_ = needTerminal ? lattice_.addOffGrid(goals.empty() ? start : goals.front().data()) : kNoState;
         goal_ = needTerminal ? terminal_ : targets_.front();
@@ -101,6 +105,9 @@ namespace burstar
         primitiveKnown_.clear();
         prefixEnd_.assign(map_.size(), 0.0);
         insertedValues_.assign(map_.size(), 0.0);
+        expandedValues_.assign(map_.size(), 0.0);
+        edgeFromValues_.assign(map_.size(), 0.0);
+        edgeToValues_.assign(map_.size(), 0.0);
         prefixBlock_.clear();
         prefixes_.clear();
         rejoinKnown_.clear();
@@ -124,7 +131,7 @@ namespace burstar
             lattice_.addOffGrid(path[i].data());
     }
 
-    void JointLatticeGraph::followGuide(StateId state, std::vector<Successor> &out)
+    void JointLatticeGraph::followGuide(const double *q, StateId state, std::vector<Successor> &out)
     {
         if (guideCount_ == 0 && firstGuide_ == kNoState)
             return;
@@ -143,12 +150,11 @@ namespace burstar
         if (!lattice_.onGrid(state) || guideCount_ == 0)
             return;
         // Rejoin the guide at the nearest waypoint within reach, if the motion there is free.
-        const double *q = lattice_.values(state);
         StateId nearest = kNoState;
         double best = snapRadius_;
         for (std::size_t i = 0; i < guideCount_; ++i)
         {
-            const double d = distance(q, lattice_.values(firstGuide_ + StateId(i)));
+            const double d = distance(q, lattice_.values(firstGuide_ + StateId(i), edgeToValues_.data()));
             if (d < best)
             {
                 best = d;
@@ -157,7 +163,7 @@ namespace burstar
         }
         if (nearest != kNoState && lazy())
             pushLazyRejoin(state, nearest, out);
-        else if (nearest != kNoState && motionValid(q, lattice_.values(nearest)))
+        else if (nearest != kNoState && motionValid(q, lattice_.values(nearest, edgeToValues_.data())))
             out.push_back({nearest, edgeCost(state, nearest)});
     }
 
@@ -179,16 +185,16 @@ namespace burstar
     {
         if (to == terminal_)
             return 0.0;
-        return edgeCost(lattice_.values(from), lattice_.values(to));
+        return edgeCost(lattice_.values(from, edgeFromValues_.data()), lattice_.values(to, edgeToValues_.data()));
     }
 
-    double JointLatticeGraph::moveCost(StateId from, StateId to, const double *end) const
+    double JointLatticeGraph::moveCost(const double *q, StateId from, StateId to, const double *end) const
     {
         // On the anchored grid `to`'s values are where the move ends, bit for bit: reading them there spares a
         // cache miss on a state seen long ago. The authors' lattice keeps a cell's first values instead.
         if (keepsFirstState())
             return edgeCost(from, to);
-        return edgeCost(lattice_.values(from), end);
+        return edgeCost(q, end);
     }
 
     double JointLatticeGraph::edgeCost(const double *a, const double *b) const
@@ -219,7 +225,8 @@ namespace burstar
         return si_->checkMotion(from_, to_);
     }
 
-    bool JointLatticeGraph::primitiveValid(StateId from, StateId to, const Move &move, const double *end)
+    bool JointLatticeGraph::primitiveValid(const double *q, StateId from, StateId to, const Move &move,
+                                           const double *end)
     {
         const bool cacheable = (move.steps == 1 || move.steps == -1) && lattice_.dimension() <= 32;
         const unsigned forward = 2 * move.joint + (move.steps > 0 ? 0 : 1);
@@ -234,7 +241,7 @@ namespace burstar
                 return known == 1;
         }
 
-        const double *a = lattice_.values(from);
+        const double *a = q;
         if (move.certifiedPrefix > 0.0)
         {
             std::copy(a, a + lattice_.dimension(), prefixEnd_.begin());
@@ -254,12 +261,12 @@ namespace burstar
         return valid;
     }
 
-    void JointLatticeGraph::connectToGoals(StateId state, std::vector<Successor> &out)
+    void JointLatticeGraph::connectToGoals(const double *q, StateId state, std::vector<Successor> &out)
     {
         if (!options_.goalConnection)
             return;
         if (lazy())
-            return connectToGoalsLazily(state, out);
+            return connectToGoalsLazily(q, state, out);
         const std::size_t targets = targets_.size();
         if (connection_.size() < lattice_.size() * targets)
             connection_.resize((lattice_.size() + lattice_.size() / 8 + 1024) * targets, kUntried);
@@ -268,18 +275,18 @@ namespace burstar
             std::uint8_t &known = connection_[std::size_t(state) * targets + t];
             if (known == kUntried)
             {
-                known = motionValid(lattice_.values(state), lattice_.values(targets_[t])) ? kConnected : kBlocked;
+                known = motionValid(q, targetValues(t)) ? kConnected : kBlocked;
                 if (known == kConnected && keepsFirstState())
                 {
                     // SMPL makes the key cell of every successor, the goal's too: a later move into that cell
                     // finds the goal's values there.
-                    const double *goal = lattice_.values(targets_[t]);
+                    const double *goal = targetValues(t);
                     std::copy(goal, goal + lattice_.dimension(), insertedValues_.begin());
                     lattice_.insertState(insertedValues_.data());
                 }
             }
             if (known == kConnected)
-                out.push_back({targets_[t], edgeCost(state, targets_[t])});
+                out.push_back({targets_[t], edgeCost(q, targetValues(t))});
         }
     }
 
@@ -287,26 +294,28 @@ namespace burstar
     {
         if (state == terminal_)
             return;
+        // A copy: the authors' lattice may move the values it keeps while moves are made.
+        const double *q = expandedValues_.data();
+        lattice_.copyValues(state, expandedValues_.data());
         const bool isTarget = std::find(targets_.begin(), targets_.end(), state) != targets_.end();
-        if (isTarget || (inGoalRegion_ && lattice_.onGrid(state) && inGoalRegion_(lattice_.values(state))))
+        if (isTarget || (inGoalRegion_ && lattice_.onGrid(state) && inGoalRegion_(q)))
         {
             if (terminal_ != kNoState)
                 out.push_back({terminal_, 0.0});
             if (isTarget)
                 return;
         }
-        followGuide(state, out);
+        followGuide(q, state, out);
         if (!lattice_.onGrid(state))
         {
             if (isGuide(state))
-                connectToGoals(state, out);
+                connectToGoals(q, state, out);
             return;
         }
 
         if (options_.goalConnectionFirst)
-            connectToGoals(state, out);
+            connectToGoals(q, state, out);
         moves_.clear();
-        const double *q = lattice_.values(state);
         generator_.moves(q, lattice_, moves_);
         // Every move's hash slot is asked for at once, so that the lookups' cache misses overlap; then every
         // move's state, and the primitive cache's entries of those its checks will mark, before any check.
@@ -337,10 +346,10 @@ namespace burstar
             const double *end = moveEnds_.data() + k * n;
             if (!move.certified && lazy())
             {
-                pushLazyPrimitive(state, next, move, end, out);
+                pushLazyPrimitive(q, state, next, move, end, out);
                 continue;
             }
-            if (!move.certified && !primitiveValid(state, next, move, end))
+            if (!move.certified && !primitiveValid(q, state, next, move, end))
                 continue;
             if (keepsFirstState())
             {
@@ -348,17 +357,17 @@ namespace burstar
                 if (goal != kNoState)
                     next = goal;
             }
-            out.push_back({next, moveCost(state, next, end)});
+            out.push_back({next, moveCost(q, state, next, end)});
         }
         if (!options_.goalConnectionFirst)
-            connectToGoals(state, out);
+            connectToGoals(q, state, out);
     }
 
     StateId JointLatticeGraph::targetAt(const double *values) const
     {
-        for (const StateId target : targets_)
-            if (std::equal(values, values + lattice_.dimension(), lattice_.values(target)))
-                return target;
+        for (std::size_t t = 0; t < targets_.size(); ++t)
+            if (std::equal(values, values + lattice_.dimension(), targetValues(t)))
+                return targets_[t];
         return kNoState;
     }
 
@@ -387,15 +396,15 @@ namespace burstar
         return kept == move.certifiedPrefix;
     }
 
-    void JointLatticeGraph::pushLazyPrimitive(StateId from, StateId to, const Move &move, const double *end,
-                                              std::vector<Successor> &out)
+    void JointLatticeGraph::pushLazyPrimitive(const double *q, StateId from, StateId to, const Move &move,
+                                              const double *end, std::vector<Successor> &out)
     {
         const bool single = move.steps == 1 || move.steps == -1;
         if (single && lattice_.dimension() <= 32)
         {
             const unsigned known = knownPrimitive(from, 2 * move.joint + (move.steps > 0 ? 0 : 1));
             if (known == 1)
-                out.push_back({to, moveCost(from, to, end)});
+                out.push_back({to, moveCost(q, from, to, end)});
             if (known)
                 return;
         }
@@ -407,14 +416,14 @@ namespace burstar
         // A move the token cannot describe is checked now, as without lazy edges.
         if (token == kCheckedEdge)
         {
-            if (primitiveValid(from, to, move, end))
-                out.push_back({to, moveCost(from, to, end)});
+            if (primitiveValid(q, from, to, move, end))
+                out.push_back({to, moveCost(q, from, to, end)});
             return;
         }
-        out.push_back({to, moveCost(from, to, end), token});
+        out.push_back({to, moveCost(q, from, to, end), token});
     }
 
-    void JointLatticeGraph::connectToGoalsLazily(StateId state, std::vector<Successor> &out)
+    void JointLatticeGraph::connectToGoalsLazily(const double *q, StateId state, std::vector<Successor> &out)
     {
         const std::size_t targets = targets_.size();
         if (connection_.size() < lattice_.size() * targets)
@@ -422,11 +431,11 @@ namespace burstar
         for (std::size_t t = 0; t < targets; ++t)
         {
             const std::uint8_t known = connection_[std::size_t(state) * targets + t];
-            if (known == kConnected || (known == kUntried && t > kMaxTokenTarget &&
-                                        motionValid(lattice_.values(state), lattice_.values(targets_[t]))))
-                out.push_back({targets_[t], edgeCost(state, targets_[t])});
+            if (known == kConnected ||
+                (known == kUntried && t > kMaxTokenTarget && motionValid(q, targetValues(t))))
+                out.push_back({targets_[t], edgeCost(q, targetValues(t))});
             else if (known == kUntried && t <= kMaxTokenTarget)
-                out.push_back({targets_[t], edgeCost(state, targets_[t]), kGoalEdge | EdgeToken(t) << 2});
+                out.push_back({targets_[t], edgeCost(q, targetValues(t)), kGoalEdge | EdgeToken(t) << 2});
         }
     }
 
@@ -450,21 +459,28 @@ namespace burstar
                 Move move{joint, steps, false};
                 if (token & kPrefixedToken)
                     move.certifiedPrefix = prefixes_[prefixBlock_[from] - 1 + 2 * joint + (steps > 0 ? 0 : 1)];
-                return primitiveValid(from, to, move, lattice_.values(to));
+                return primitiveValid(lattice_.values(from, edgeFromValues_.data()), from, to, move,
+                                      lattice_.values(to, edgeToValues_.data()));
             }
             case kGoalEdge:
             {
                 const std::size_t t = token >> 2;
                 std::uint8_t &known = connection_[std::size_t(from) * targets_.size() + t];
                 if (known == kUntried)
-                    known = motionValid(lattice_.values(from), lattice_.values(to)) ? kConnected : kBlocked;
+                    known = motionValid(lattice_.values(from, edgeFromValues_.data()),
+                                        lattice_.values(to, edgeToValues_.data())) ?
+                                kConnected :
+                                kBlocked;
                 return known == kConnected;
             }
             case kRejoinEdge:
             {
                 std::uint8_t &known = rejoinKnown_[from];
                 if (known == kUntried)
-                    known = motionValid(lattice_.values(from), lattice_.values(to)) ? kConnected : kBlocked;
+                    known = motionValid(lattice_.values(from, edgeFromValues_.data()),
+                                        lattice_.values(to, edgeToValues_.data())) ?
+                                kConnected :
+                                kBlocked;
                 return known == kConnected;
             }
             default:
@@ -476,10 +492,11 @@ namespace burstar
     {
         if (graph_.isTerminal(state))
             return 0.0;
-        const double *q = graph_.lattice().values(state);
+        values_.resize(graph_.lattice().dimension());
+        const double *q = graph_.lattice().values(state, values_.data());
         double nearest = std::numeric_limits<double>::infinity();
-        for (const StateId target : graph_.goalTargets())
-            nearest = std::min(nearest, graph_.distance(q, graph_.lattice().values(target)));
+        for (std::size_t t = 0; t < graph_.goalTargets().size(); ++t)
+            nearest = std::min(nearest, graph_.distance(q, graph_.targetValues(t)));
         if (graph_.goalTargets().empty())
             nearest = 0.0;
         const double h = scale_ * nearest;

@@ -1,8 +1,10 @@
 #include "burstar/search/lattice.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <new>
 #include <utility>
 #include <stdexcept>
@@ -154,7 +156,7 @@ namespace burstar
 
     bool JointLattice::moveTarget(StateId from, std::size_t joint, double displacement)
     {
-        const double *origin = values(from);
+        const double *origin = &values_[std::size_t(from) * dimension_];
         std::copy(origin, origin + dimension_, target_.begin());
         double &v = target_[joint];
         v += displacement;
@@ -313,13 +315,8 @@ namespace burstar
             cells_.insert(cells_.end(), key.cell, key.cell + dimension_);
         else
             words_.push_back(key.word);
-        if (v)
+        if (identity_ == Identity::FirstState)
             values_.insert(values_.end(), v, v + dimension_);
-        else
-        {
-            values_.resize(values_.size() + dimension_);
-            valuesOfKey(key, values_.end() - dimension_);
-        }
         onGrid_.push_back(1);
         table_[slot] = {key.word, id + 1u, 0u};
         if (2 * size_ > table_.count())
@@ -339,11 +336,9 @@ namespace burstar
         Key key{};
         if (!movedKey(from, joint, steps, scratchCell_.data(), &key))
             return kNoState;
-        // The values follow from the cell: computing them costs less than reading them back from a state the
-        // cache has long lost, and a new state takes them.
         valuesOfKey(key, target_.data());
         bool isNew = false;
-        const StateId id = findOrInsert(key, &isNew, target_.data());
+        const StateId id = findOrInsert(key, &isNew);
         if (created)
             *created = isNew;
         return id;
@@ -398,6 +393,7 @@ namespace burstar
     bool JointLattice::movedKey(StateId from, std::size_t joint, std::int32_t steps, std::int32_t *cell,
                                 Key *key) const
     {
+        assert(onGrid_[from] && "an off-grid state has no cell to move from");
         if (packed_)
         {
             std::uint64_t word = 0;
@@ -451,10 +447,16 @@ namespace burstar
     StateId JointLattice::addOffGrid(const double *v)
     {
         const auto id = StateId(size_++);
+        const std::size_t index = values_.size() / dimension_;
+        if (identity_ == Identity::AnchoredGrid && index > std::numeric_limits<std::uint32_t>::max())
+            throw std::length_error("JointLattice: too many off-grid states");
         if (packed_)
-            words_.push_back(0);
+            words_.push_back(index);
         else
+        {
             cells_.insert(cells_.end(), dimension_, 0);
+            cells_[std::size_t(id) * dimension_] = std::int32_t(std::uint32_t(index));
+        }
         values_.insert(values_.end(), v, v + dimension_);
         onGrid_.push_back(0);
         return id;
@@ -465,7 +467,7 @@ namespace burstar
         if (size_ == 0)
             return 0.0;
         const double cell = packed_ ? double(sizeof(std::uint64_t)) : double(dimension_ * sizeof(std::int32_t));
-        const double perState = cell + double(dimension_ * sizeof(double)) + sizeof(char);
+        const double perState = cell + double(values_.size() * sizeof(double)) / double(size_) + sizeof(char);
         return perState + double((table_.count() + oldTable_.count()) * sizeof(Slot)) / double(size_);
     }
 }  // namespace burstar

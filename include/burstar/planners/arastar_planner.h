@@ -169,6 +169,8 @@ namespace burstar
         /// The guide's figures: distance queries, spines, nodes (GuideTree::Statistics).
         const GuideTree::Statistics &guideStatistics() const { return guideStatistics_; }
         std::uint64_t expansions() const { return expansions_.load(); }
+        /// States of the lattice when the last solve stopped (the planner's memory grows with them).
+        std::size_t latticeStates() const { return latticeStates_; }
         /// Lazy edges the search had the graph check (ARAStar::pendingChecks), 0 without lazy edges.
         std::uint64_t pendingChecks() const { return search_ ? search_->pendingChecks() : 0; }
         double currentEpsilon() const { return epsilon_.load(); }

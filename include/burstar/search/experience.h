@@ -43,5 +43,6 @@ namespace burstar
         std::size_t dimension_;
         std::vector<double> waypoints_;  ///< flat, dimension_ per waypoint
         std::vector<double> remaining_;  ///< path length from each waypoint to the goal
+        std::vector<double> values_;     ///< the state's, where the lattice computes them
     };
 }  // namespace burstar

@@ -80,6 +80,8 @@ namespace burstar
 
         const JointLattice &lattice() const { return lattice_; }
         const std::vector<StateId> &goalTargets() const { return targets_; }
+        /// The joint values of goalTargets()[t], contiguous for the heuristic's loop.
+        const double *targetValues(std::size_t t) const { return targetValues_.data() + t * lattice_.dimension(); }
         bool isTerminal(StateId state) const { return state == terminal_; }
 
         /// Joint-space Euclidean distance, the shorter way round for wrapping joints, a rigid body's position
@@ -91,24 +93,27 @@ namespace burstar
 
     private:
         double edgeCost(const double *from, const double *to) const;
-        // edgeCost of a move of successors(), which ends at `end` (JointLattice::target() when it was made).
-        double moveCost(StateId from, StateId to, const double *end) const;
+        // edgeCost of a move of successors() from the state whose values are q, which ends at `end`
+        // (JointLattice::target() when it was made).
+        double moveCost(const double *q, StateId from, StateId to, const double *end) const;
         bool motionValid(const double *from, const double *to);
         // end: where the move ends (the target's values on an anchored grid, bit for bit; the authors' lattice
         // checks to there rather than to the values the target keeps).
-        bool primitiveValid(StateId from, StateId to, const Move &move, const double *end);
+        // q: from's values.
+        bool primitiveValid(const double *q, StateId from, StateId to, const Move &move, const double *end);
         bool keepsFirstState() const { return options_.lattice == JointLattice::Identity::FirstState; }
         // Lazy edges assume states are their cells' values: the authors' lattice checks every edge at once.
         bool lazy() const { return options_.lazyEdges && !keepsFirstState(); }
         // The goal target a move ends exactly at, or kNoState (the authors' goal test on every successor).
         StateId targetAt(const double *values) const;
-        void connectToGoals(StateId state, std::vector<Successor> &out);
-        void followGuide(StateId state, std::vector<Successor> &out);
+        // q: the values of the state being expanded.
+        void connectToGoals(const double *q, StateId state, std::vector<Successor> &out);
+        void followGuide(const double *q, StateId state, std::vector<Successor> &out);
         bool isGuide(StateId state) const { return state >= firstGuide_ && state - firstGuide_ < guideCount_; }
         // Lazy edges: each gives the edge checked when its answer is already known, pending otherwise.
-        void pushLazyPrimitive(StateId from, StateId to, const Move &move, const double *end,
+        void pushLazyPrimitive(const double *q, StateId from, StateId to, const Move &move, const double *end,
                                std::vector<Successor> &out);
-        void connectToGoalsLazily(StateId state, std::vector<Successor> &out);
+        void connectToGoalsLazily(const double *q, StateId state, std::vector<Successor> &out);
         void pushLazyRejoin(StateId from, StateId waypoint, std::vector<Successor> &out);
         /// The primitive cache's entry of a single-cell move from a state: 0 unknown, 1 valid, 2 blocked.
         unsigned knownPrimitive(StateId from, unsigned forward);
@@ -121,6 +126,7 @@ namespace burstar
         Options options_;
         JointLattice lattice_;
         std::vector<StateId> targets_;
+        std::vector<double> targetValues_;  ///< per target, its values (targetValues())
         StateId firstGuide_{kNoState};  ///< guide waypoints are the states firstGuide_ .. firstGuide_ + count - 1
         std::size_t guideCount_{0};
         double snapRadius_{0.0};
@@ -144,6 +150,10 @@ namespace burstar
         double *fromValues_{nullptr};  ///< from_'s and to_'s values when the space is a plain RealVectorStateSpace
         double *toValues_{nullptr};
         std::vector<double> prefixEnd_;
+        /// Values of states the lattice computes rather than keeps (JointLattice::values): the state being
+        /// expanded's, and two for edges between states given by id.
+        std::vector<double> expandedValues_;
+        mutable std::vector<double> edgeFromValues_, edgeToValues_;
         /// A copy of the values insertState() is given: it may move the lattice's own values while it inserts.
         std::vector<double> insertedValues_;
         /// Lazy edges: per state, 0 or 1 + the offset in prefixes_ of its single-cell moves' certified prefixes
@@ -172,5 +182,6 @@ namespace burstar
         const JointLatticeGraph &graph_;
         double scale_;
         bool truncate_;
+        std::vector<double> values_;  ///< the state's, where the lattice computes them
     };
 }  // namespace burstar

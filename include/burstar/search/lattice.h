@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -13,8 +14,10 @@ namespace burstar
     /// anchor + cell * spacing, exactly, so that long sequences of moves do not drift. A joint that wraps
     /// around takes the largest spacing <= resolution that divides the turn evenly, so that its grid closes.
     ///
-    /// Storage is flat (cells and joint values in contiguous arrays) with an open-addressing hash from cells
-    /// to ids: inserting a state costs no allocation beyond amortised growth of those arrays. Neither growth
+    /// Storage is flat (cells in contiguous arrays) with an open-addressing hash from cells to ids: inserting a
+    /// state costs no allocation beyond amortised growth of those arrays. A grid state's joint values are not
+    /// stored but computed from its cell when asked for (values()): they are most of a state's bytes, and a
+    /// search of millions of states pays for every byte in page faults and cache misses. Neither growth
     /// stalls an insertion: the arrays grow by remapping (GrowArray) and a full hash table moves its states to
     /// its successor a few per insertion. Where every cell of the grid fits in one 64-bit word (7 joints of
     /// up to 512 cells, say), a state's cell is kept as that word, and its hash slot holds it: finding a state
@@ -57,8 +60,28 @@ namespace burstar
         const Joints &joints() const { return joints_; }
         Identity identity() const { return identity_; }
 
-        /// Joint values of a state.
-        const double *values(StateId id) const { return &values_[std::size_t(id) * dimension_]; }
+        /// Joint values of a state: where the lattice keeps them (off-grid states, and every state of
+        /// Identity::FirstState) a pointer to them, valid until the lattice changes; else they are computed from the
+        /// state's cell into buffer (dimension() long), and buffer is returned.
+        const double *values(StateId id, double *buffer) const
+        {
+            if (identity_ == Identity::FirstState)
+                return &values_[std::size_t(id) * dimension_];
+            if (!onGrid_[id])
+                return &values_[keptIndex(id) * dimension_];
+            if (packed_)
+                valuesOfWord(words_[id], buffer);
+            else
+                valuesOfCell(&cells_[std::size_t(id) * dimension_], buffer);
+            return buffer;
+        }
+        /// The same, always copied to out.
+        void copyValues(StateId id, double *out) const
+        {
+            const double *v = values(id, out);
+            if (v != out)
+                std::copy(v, v + dimension_, out);
+        }
         bool onGrid(StateId id) const { return onGrid_[id] != 0; }
         /// Whether cells are kept as single words (see the class comment); else as joint-wise cells, found by hash.
         bool packsCells() const { return packed_; }
@@ -136,6 +159,7 @@ namespace burstar
         }
         Key keyOfWord(std::uint64_t word) const { return {word, mix(word), nullptr}; }
 
+        /// values: Identity::FirstState, the values a new state keeps; unused on an anchored grid.
         StateId findOrInsert(const Key &key, bool *created, const double *values = nullptr);
         /// The state with this key in slots, or kNoState and (emptySlot) where it would go.
         StateId find(const Slots &slots, const Key &key, std::size_t *emptySlot) const;
@@ -155,6 +179,12 @@ namespace burstar
         void valuesOfCell(const std::int32_t *cell, double *out) const;
         void valuesOfWord(std::uint64_t word, double *out) const;
         void valuesOfKey(const Key &key, double *out) const;
+        std::size_t keptIndex(StateId offGrid) const
+        {
+            if (packed_)
+                return std::size_t(words_[offGrid]);
+            return std::size_t(std::uint32_t(cells_[std::size_t(offGrid) * dimension_]));
+        }
         // Whether every cell of the anchored grid fits in a word; if so, lays out the words.
         bool packCells();
         std::uint64_t anchorWord() const;  ///< packed cells: the anchor's word
@@ -176,6 +206,9 @@ namespace burstar
         // Per-state arrays grow without copying (GrowArray): a copy of this size would stall the search.
         GrowArray<std::uint64_t> words_;          ///< packed cells: each state's word
         GrowArray<std::int32_t> cells_;           ///< cells not packed: each state's cell
+        /// Kept joint values: Identity::FirstState, every state's (at id * dimension()); on an anchored grid, the
+        /// off-grid states' only, in the order they were added; an off-grid state has no cell, and its word (its
+        /// first joint-wise cell) holds its index here.
         GrowArray<double> values_;
         GrowArray<char> onGrid_;
         Slots table_;
