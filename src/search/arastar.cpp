@@ -213,6 +213,8 @@ namespace burstar
             if (stop())
                 return Outcome::Interrupted;
 
+            // The top's memory is asked for before the heap is reordered, whose own misses it then overlaps.
+            graph_.prefetch(heap_.front());
             const StateId state = heapPop();
             if (pendingFirst(state) && !settlePending(state))
                 continue;

@@ -363,6 +363,17 @@ namespace burstar
             connectToGoals(q, state, out);
     }
 
+    void JointLatticeGraph::prefetch(StateId state) const
+    {
+        // What an expansion reads of a state seen long ago: its cell, and its entries of the primitive and goal
+        // connection caches.
+        lattice_.prefetchState(state);
+        if (state < primitiveKnown_.size())
+            __builtin_prefetch(&primitiveKnown_[state]);
+        if (std::size_t(state) * targets_.size() < connection_.size())
+            __builtin_prefetch(&connection_[std::size_t(state) * targets_.size()]);
+    }
+
     StateId JointLatticeGraph::targetAt(const double *values) const
     {
         for (std::size_t t = 0; t < targets_.size(); ++t)

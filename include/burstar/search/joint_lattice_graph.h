@@ -77,6 +77,7 @@ namespace burstar
         std::size_t stateCount() const override { return lattice_.size(); }
         void successors(StateId state, std::vector<Successor> &out) override;
         bool edgeValid(StateId from, StateId to, EdgeToken token) override;
+        void prefetch(StateId state) const override;
 
         const JointLattice &lattice() const { return lattice_; }
         const std::vector<StateId> &goalTargets() const { return targets_; }

@@ -103,6 +103,19 @@ namespace burstar
         /// so that a neighbour() call soon after finds it in cache: a successor generator calls it for all its
         /// moves before it makes them, and their cache misses overlap instead of following one another.
         void prefetchNeighbour(StateId from, std::size_t joint, std::int32_t steps) const;
+        /// Asks for what values() and neighbour() read of the state itself.
+        void prefetchState(StateId id) const
+        {
+            if (id >= size_)
+                return;
+            __builtin_prefetch(&onGrid_[id]);
+            if (packed_)
+                __builtin_prefetch(&words_[id]);
+            else if (identity_ == Identity::AnchoredGrid)
+                __builtin_prefetch(&cells_[std::size_t(id) * dimension_]);
+            else
+                __builtin_prefetch(&values_[std::size_t(id) * dimension_]);
+        }
 
         /// Adds an off-grid state with these exact joint values (a goal, for instance).
         StateId addOffGrid(const double *values);

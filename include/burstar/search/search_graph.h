@@ -41,6 +41,9 @@ namespace burstar
         /// about edges it is about to rely on, and may ask again about one (after a state's re-expansion). A graph
         /// that gives no pending edges is never asked; this one throws std::logic_error.
         virtual bool edgeValid(StateId from, StateId to, EdgeToken token);
+        /// A hint that successors(state) comes next: the graph may ask the memory system for what that reads, so
+        /// that its cache misses overlap the search's own work in between. No effect on results.
+        virtual void prefetch(StateId state) const { (void)state; }
     };
 
     /// An estimate of the cost from a state to the goal state; 0 at the goal.
