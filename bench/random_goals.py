@@ -9,17 +9,22 @@ sceneNNNN.yaml with NNNN = 1 + k mod 3 (the three held in configs/scenarios/mbm_
            kept within the limits) until `burstar check` calls it valid: grasps deep in the cage or the shelf,
            like MotionBenchMaker's own problems.
 Each problem is planned with BurARAstar (its defaults, repair_time 0: stop at the first solution, plus any
---bur-set) and with RRTConnect through `burstar plan`, one run each, the two interleaved (their order alternates
-from problem to problem). Prints one line per problem and the figures of issue 15: problems solved, the
+--bur-set) and with RRTConnect through `burstar plan`, --runs runs each (default 1), the two interleaved (their
+order alternates from run to run). Prints one line per problem and the figures of issue 15: runs solved, the
 per-problem ratio of first-solution times (BurARAstar over RRTConnect; median, 95th percentile, geometric mean,
-over the problems both solved), and on how many of those BurARAstar's raw path is the shorter one.
-Deterministic problems for a given --seed (the planners' own seeds stay at their defaults). With --warmup N,
+over the problems both solved), and on how many of those BurARAstar's raw path is the shorter one. With several
+runs a problem's time is the median over its runs (a run without a solution counts as --time), a planner has
+solved it when at least half its runs did, and its raw path is the median over the runs that solved it:
+RRTConnect's first-solution time on one problem varies several-fold from run to run, and one run per problem
+moves the median ratio by tenths between series. Deterministic problems for a given --seed; with one run the
+planners' own seeds stay at their defaults, with several BurARAstar's seed is the run number (as in race.py). With --warmup N,
 each plan first solves its problem N times untimed (`burstar plan --warmup`), so that the timed run is warm, as in
 a long-running application or OMPL's Benchmark, instead of a fresh process's first solve.
 
 usage: bench/random_goals.py [--burstar build/burstar] [--scenes a,b,...] [--count N] [--seed S]
-                             [--goals uniform|near] [--spread R] [--max-clearance M] [--time T]
+                             [--goals uniform|near] [--spread R] [--max-clearance M] [--time T] [--runs N]
                              [--bur-set KEY=VALUE ...] [--warmup N] [--out DIR] [--json FILE]
+--json writes one object per problem: scene, scene_file, request, and per planner the list of its runs' JSON.
 """
 
 import argparse
@@ -100,23 +105,32 @@ def percentile(values, p):
     return ordered[min(len(ordered) - 1, max(0, math.ceil(p / 100.0 * len(ordered)) - 1))]
 
 
-def summary(problems):
+def outcome(runs, limit):
+    """A planner's runs on one problem: whether it solved the problem (at least half its runs did), its median
+    first-solution time (an unsolved run counted as the time limit) and its median raw path over the solved runs."""
+    solved = [d for d in runs if d["solved"]]
+    return {"solved": 2 * len(solved) >= len(runs) and bool(solved),
+            "time": statistics.median(d["first_solution_time"] if d["solved"] else limit for d in runs),
+            "path": statistics.median(d["path_length"] for d in solved) if solved else None}
+
+
+def summary(problems, limit):
     lines = []
     for planner in PLANNERS:
-        runs = [p[planner] for p in problems]
+        runs = [d for p in problems for d in p[planner]]
         solved = [d for d in runs if d["solved"]]
-        line = "%s: %d of %d solved" % (planner, len(solved), len(runs))
+        line = "%s: %d of %d runs solved" % (planner, len(solved), len(runs))
         if solved:
             times = [d["first_solution_time"] for d in solved]
             line += ", median %.1f ms, slowest %.1f ms, median raw path %.2f rad" % (
                 1e3 * statistics.median(times), 1e3 * max(times),
                 statistics.median(d["path_length"] for d in solved))
         lines.append(line)
-    both = [p for p in problems if p["BurARAstar"]["solved"] and p["RRTConnect"]["solved"]]
+    outcomes = [{planner: outcome(p[planner], limit) for planner in PLANNERS} for p in problems]
+    both = [o for o in outcomes if o["BurARAstar"]["solved"] and o["RRTConnect"]["solved"]]
     if both:
-        ratios = [p["BurARAstar"]["first_solution_time"] / max(p["RRTConnect"]["first_solution_time"], 1e-9)
-                  for p in both]
-        shorter = sum(p["BurARAstar"]["path_length"] < p["RRTConnect"]["path_length"] for p in both)
+        ratios = [o["BurARAstar"]["time"] / max(o["RRTConnect"]["time"], 1e-9) for o in both]
+        shorter = sum(o["BurARAstar"]["path"] < o["RRTConnect"]["path"] for o in both)
         lines.append("time ratio BurARAstar / RRTConnect over the %d problems both solved: median %.2f, p95 %.2f, "
                      "geometric mean %.2f, largest %.1f" % (
                          len(both), statistics.median(ratios), percentile(ratios, 95),
@@ -138,9 +152,12 @@ def main():
     parser.add_argument("--time", type=float, default=5.0, help="seconds per plan")
     parser.add_argument("--bur-set", action="append", default=[], help="another BurARAstar KEY=VALUE")
     parser.add_argument("--warmup", type=int, default=0, help="untimed solves before each timed one")
+    parser.add_argument("--runs", type=int, default=1, help="runs per planner and problem")
     parser.add_argument("--out", default="results/random_goals", help="where the requests are written")
     parser.add_argument("--json", help="also write every run's JSON (without paths) to this file")
     args = parser.parse_args()
+    if args.runs < 1:
+        parser.error("--runs: expected a whole number >= 1, got %d" % args.runs)
     rng = random.Random(args.seed)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -158,28 +175,34 @@ def main():
             around = request_goal(folder / ("request%04d.yaml" % number)) if args.goals == "near" else None
             request = out / ("%s_%02d.yaml" % (name, k))
             request.write_text(request_yaml(sample_goal(args, rng, scene, around)))
-            problem = {"scene": name, "scene_file": str(scene), "request": str(request)}
-            order = PLANNERS if len(problems) % 2 == 0 else tuple(reversed(PLANNERS))
-            for planner in order:
-                d = run_json([args.burstar, "plan", "--robot", URDF, "--srdf", SRDF, "--scene", scene, "--request",
-                              request, "--planner", planner, "--time", args.time, "--warmup", args.warmup] +
-                             settings[planner])
-                d.pop("path", None)
-                problem[planner] = d
+            problem = {"scene": name, "scene_file": str(scene), "request": str(request),
+                       "BurARAstar": [], "RRTConnect": []}
+            for run in range(args.runs):
+                order = PLANNERS if (len(problems) + run) % 2 == 0 else tuple(reversed(PLANNERS))
+                for planner in order:
+                    seed = ["--set", "seed=%d" % (run + 1)] if planner == "BurARAstar" and args.runs > 1 else []
+                    d = run_json([args.burstar, "plan", "--robot", URDF, "--srdf", SRDF, "--scene", scene,
+                                  "--request", request, "--planner", planner, "--time", args.time, "--warmup",
+                                  args.warmup] + settings[planner] + seed)
+                    d.pop("path", None)
+                    problem[planner].append(d)
             problems.append(problem)
             cells = []
             for planner in PLANNERS:
-                d = problem[planner]
-                if not d["solved"]:
+                runs = problem[planner]
+                o = outcome(runs, args.time)
+                solved = sum(d["solved"] for d in runs)
+                if not solved:
                     cells.append("no")
-                elif planner == "BurARAstar":
-                    cells.append("yes, %.1f, %d, %.2f" % (1e3 * d["first_solution_time"],
-                                                          d["first_solution_expansions"], d["path_length"]))
-                else:
-                    cells.append("yes, %.1f, %.2f" % (1e3 * d["first_solution_time"], d["path_length"]))
+                    continue
+                cell = "yes" if args.runs == 1 else "%d/%d" % (solved, args.runs)
+                cell += ", %.1f" % (1e3 * o["time"])
+                if planner == "BurARAstar":
+                    cell += ", %d" % statistics.median(d["first_solution_expansions"] for d in runs if d["solved"])
+                cells.append(cell + ", %.2f" % o["path"])
             print("| %s | %d | %s | %s |" % (name, k, cells[0], cells[1]), flush=True)
     print()
-    for line in summary(problems):
+    for line in summary(problems, args.time):
         print(line)
     if args.json:
         Path(args.json).write_text(json.dumps(problems, indent=1) + "\n")
