@@ -392,6 +392,15 @@ TEST_F(GuideTest, GuidesOnThePapersArmsAreCollisionFreeAndRepeat)
                 burstar::GuideTree again(si, problem.checker->jointMap(), seed, {});
                 EXPECT_EQ(again.solve(problem.start, problem.goal, [] { return false; }), path);
                 EXPECT_EQ(again.statistics().distanceQueries, tree.statistics().distanceQueries);
+                // Reused after growing other trees (their nodes and reports kept for their memory), it solves
+                // as a new one does.
+                const std::size_t queries = tree.statistics().distanceQueries;
+                tree.reset(seed + 10, {});
+                tree.solve(problem.goal, problem.start, [] { return false; });
+                tree.reset(seed, {});
+                EXPECT_EQ(tree.solve(problem.start, problem.goal, [] { return false; }), path);
+                EXPECT_EQ(tree.statistics().distanceQueries, queries);
+                expectValidGuide(tree, path, problem);
             }
 }
 

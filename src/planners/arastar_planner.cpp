@@ -242,6 +242,9 @@ namespace burstar
     {
         Planner::clear();
         forgetSearch();
+        guideTree_.reset();
+        guideTreeSi_.reset();
+        guideTreeMap_ = nullptr;
     }
 
     void ARAStarPlanner::forgetSearch()
@@ -400,9 +403,16 @@ namespace burstar
             GuideTree::Options options;
             options.spines = guideSpines_;
             options.cutCorners = guideCorners_;
-            GuideTree tree(searchSi_, *searchMap_, seed_, options);
-            guide_ = tree.solve(startValues_, targets_.front(), stop);
-            guideStatistics_ = tree.statistics();
+            if (guideTree_ && guideTreeSi_ == searchSi_ && guideTreeMap_ == searchMap_.get())
+                guideTree_->reset(seed_, options);
+            else
+            {
+                guideTree_ = std::make_unique<GuideTree>(searchSi_, *searchMap_, seed_, options);
+                guideTreeSi_ = searchSi_;
+                guideTreeMap_ = searchMap_.get();
+            }
+            guide_ = guideTree_->solve(startValues_, targets_.front(), stop);
+            guideStatistics_ = guideTree_->statistics();
             guideTime_ = secondsSince(started);
             if (guide_.empty())
                 OMPL_WARN("%s: no guide path found in %.3f s: using the joint-distance heuristic",

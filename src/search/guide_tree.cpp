@@ -24,6 +24,8 @@ namespace burstar
 
     // One tree of the bidirectional search: joint vectors in a flat array, parent links, whether the edge to the
     // parent is a certified spine, the distance reports of the nodes queried so far, and a GNAT over node indices.
+    // Kept from one solve to the next with its memory: a tree of tens of thousands of reports (a guide that ran
+    // its whole time) takes tens of milliseconds to free, which a solve would spend after its time was up.
     struct GuideTree::Tree
     {
         std::size_t dimension;
@@ -32,11 +34,22 @@ namespace burstar
         std::vector<char> certified;
         std::vector<std::size_t> reportOf;
         std::deque<ClearanceReport> reports;  ///< a deque: references stay valid as it grows
+        std::size_t reportsUsed{0};           ///< reports beyond this are earlier solves', kept for their memory
         ompl::NearestNeighborsGNATNoThreadSafety<std::size_t> nearest;
         const double *query{nullptr};
 
         std::size_t size() const { return parent.size(); }
         const double *node(std::size_t i) const { return i == kQuery ? query : &nodes[i * dimension]; }
+        void clear()
+        {
+            nodes.clear();
+            parent.clear();
+            certified.clear();
+            reportOf.clear();
+            reportsUsed = 0;
+            nearest.clear();
+            query = nullptr;
+        }
     };
 
     GuideTree::GuideTree(const ob::SpaceInformationPtr &si, const JointVectorMap &map, std::uint32_t seed,
@@ -58,14 +71,29 @@ namespace burstar
       , walkStep_(n_)
       , toMiddle_(n_)
       , toEnd_(n_)
+      , fromStart_(new Tree{n_, {}, {}, {}, {}, {}, 0, {}, nullptr})
+      , fromGoal_(new Tree{n_, {}, {}, {}, {}, {}, 0, {}, nullptr})
     {
-        // OMPL's RRTConnect default range: a fifth of the space's largest extent.
-        range_ = 0.2 * si->getMaximumExtent();
-        // A spine shorter than one step of the motion validator gains nothing over a checked step.
-        minimumStep_ = si->getStateValidityCheckingResolution() * si->getMaximumExtent();
         for (std::size_t j = 0; j < n_; ++j)
             anyWraps_ = anyWraps_ || map_.wraps(j);
-        provider_ = dynamic_cast<const ClearanceProvider *>(si->getStateValidityChecker().get());
+        for (Tree *tree : {fromStart_.get(), fromGoal_.get()})
+            tree->nearest.setDistanceFunction(
+                [this, tree](const std::size_t &p, const std::size_t &q)
+                { return distance(tree->node(p), tree->node(q)); });
+        reset(seed, options);
+    }
+
+    void GuideTree::reset(std::uint32_t seed, const Options &options)
+    {
+        options_ = options;
+        rng_.seed(seed);
+        // OMPL's RRTConnect default range: a fifth of the space's largest extent.
+        range_ = 0.2 * si_->getMaximumExtent();
+        // A spine shorter than one step of the motion validator gains nothing over a checked step.
+        minimumStep_ = si_->getStateValidityCheckingResolution() * si_->getMaximumExtent();
+        // The checker is looked up anew: a user may have given the space information another one.
+        provider_ = dynamic_cast<const ClearanceProvider *>(si_->getStateValidityChecker().get());
+        certificate_.reset();
         JointCoupling coupling;
         if (options_.useBurs && provider_ && provider_->jointCoupling(coupling) && coupling.joints == n_)
         {
@@ -209,9 +237,10 @@ namespace burstar
             return nullptr;
         if (tree.reportOf[node] == kNone)
         {
-            tree.reportOf[node] = tree.reports.size();
-            tree.reports.emplace_back();
-            query(tree.node(node), tree.reports.back());
+            if (tree.reportsUsed == tree.reports.size())
+                tree.reports.emplace_back();
+            tree.reportOf[node] = tree.reportsUsed++;
+            query(tree.node(node), tree.reports[tree.reportOf[node]]);
         }
         return &tree.reports[tree.reportOf[node]];
     }
@@ -368,12 +397,9 @@ namespace burstar
         statistics_.burs = certificate_ != nullptr;
         rawPath_.clear();
         certifiedEdges_.clear();
-        std::unique_ptr<Tree> fromStart(new Tree{n_, {}, {}, {}, {}, {}, {}, nullptr});
-        std::unique_ptr<Tree> fromGoal(new Tree{n_, {}, {}, {}, {}, {}, {}, nullptr});
-        for (Tree *tree : {fromStart.get(), fromGoal.get()})
-            tree->nearest.setDistanceFunction(
-                [this, tree](const std::size_t &p, const std::size_t &q)
-                { return distance(tree->node(p), tree->node(q)); });
+        Tree *fromStart = fromStart_.get(), *fromGoal = fromGoal_.get();
+        fromStart->clear();
+        fromGoal->clear();
         addNode(*fromStart, start.data(), kNone, false);
         addNode(*fromGoal, goal.data(), kNone, false);
 
@@ -392,7 +418,7 @@ namespace burstar
             pathReports_.assign(2, nullptr);
         }
 
-        Tree *grown = fromStart.get(), *other = fromGoal.get();
+        Tree *grown = fromStart, *other = fromGoal;
         for (std::size_t iteration = 0; path.empty() && iteration < options_.maxIterations && !stop(); ++iteration)
         {
             ++statistics_.iterations;
@@ -403,8 +429,8 @@ namespace burstar
                 const std::vector<double> reachedState(grown->node(added), grown->node(added) + n_);
                 std::size_t joined = 0;
                 if (connect(*other, reachedState.data(), joined, stop) == Extend::Reached)
-                    path = grown == fromStart.get() ? join(*fromStart, added, *fromGoal, joined)
-                                                    : join(*fromStart, joined, *fromGoal, added);
+                    path = grown == fromStart ? join(*fromStart, added, *fromGoal, joined)
+                                              : join(*fromStart, joined, *fromGoal, added);
             }
             std::swap(grown, other);
         }

@@ -316,6 +316,10 @@ namespace burstar
         double searchSolutionTime_{-1.0};  ///< < 0 until the search itself finds a path
         std::uint64_t searchSolutionExpansions_{0};
         std::vector<std::vector<double>> guide_;  ///< the last guide path (empty: none)
+        /// The guide's planner, kept until clear() with the trees it grew: freeing them is not a solve's work.
+        std::unique_ptr<GuideTree> guideTree_;
+        ompl::base::SpaceInformationPtr guideTreeSi_;   ///< what guideTree_ was made for
+        const JointVectorMap *guideTreeMap_{nullptr};
         GuideTree::Statistics guideStatistics_;
         ompl::base::PathPtr bestPath_;  ///< the best path of this query by the objective, null before one
         bool exhausted_{false};

@@ -155,7 +155,6 @@ namespace burstar
         Options options_;
         double epsilon_{1.0};
         bool finished_{false};
-        bool improvedThisIteration_{false};
         std::uint32_t iteration_{1};
         std::uint64_t expansions_{0};
         std::uint64_t iterations_{0};

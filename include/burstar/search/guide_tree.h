@@ -73,6 +73,10 @@ namespace burstar
         GuideTree(const GuideTree &) = delete;
         GuideTree &operator=(const GuideTree &) = delete;
 
+        /// As if made anew with this seed and these options for the same space information and map (whose
+        /// validity checker is looked up again), but keeping the memory of the trees grown so far.
+        void reset(std::uint32_t seed, const Options &options);
+
         /// A collision-free path from start to goal, or empty when none was found before stop() said stop or
         /// maxIterations ran out. Shortcut (and its corners cut, with cutCorners) unless shortcutAttempts is 0.
         std::vector<std::vector<double>> solve(const std::vector<double> &start, const std::vector<double> &goal,
@@ -152,6 +156,7 @@ namespace burstar
         std::vector<char> certifiedEdges_;
         std::vector<std::vector<double>> rawPath_;
         Statistics statistics_;
+        std::unique_ptr<Tree> fromStart_, fromGoal_;
     };
 
     /// GuideTree::solve with the default options and the given seed, stop and iteration budget.
