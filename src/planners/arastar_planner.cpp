@@ -1,5 +1,6 @@
 #include "burstar/planners/arastar_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -243,8 +244,6 @@ namespace burstar
         Planner::clear();
         forgetSearch();
         guideTree_.reset();
-        guideTreeSi_.reset();
-        guideTreeMap_ = nullptr;
     }
 
     void ARAStarPlanner::forgetSearch()
@@ -403,14 +402,10 @@ namespace burstar
             GuideTree::Options options;
             options.spines = guideSpines_;
             options.cutCorners = guideCorners_;
-            if (guideTree_ && guideTreeSi_ == searchSi_ && guideTreeMap_ == searchMap_.get())
+            if (guideTree_ && guideTree_->serves(searchSi_, *searchMap_))
                 guideTree_->reset(seed_, options);
             else
-            {
                 guideTree_ = std::make_unique<GuideTree>(searchSi_, *searchMap_, seed_, options);
-                guideTreeSi_ = searchSi_;
-                guideTreeMap_ = searchMap_.get();
-            }
             guide_ = guideTree_->solve(startValues_, targets_.front(), stop);
             guideStatistics_ = guideTree_->statistics();
             guideTime_ = secondsSince(started);
@@ -481,13 +476,14 @@ namespace burstar
         return bestPath_ && opt_->isSatisfied(bestPath_->cost(opt_));
     }
 
-    std::shared_ptr<og::PathGeometric> ARAStarPlanner::pathThrough(const std::vector<const double *> &waypoints) const
+    std::shared_ptr<og::PathGeometric>
+    ARAStarPlanner::pathThrough(const std::vector<std::vector<double>> &waypoints) const
     {
         auto path = std::make_shared<og::PathGeometric>(si_);
         ob::State *state = si_->allocState();
-        for (const double *values : waypoints)
+        for (const std::vector<double> &values : waypoints)
         {
-            map_->fromVector(values, state);
+            map_->fromVector(values.data(), state);
             if (collision_.piLimits)
                 si_->enforceBounds(state);  // a state the authors' +-pi admits, up to 1e-4 beyond the bounds
             path->append(state);
@@ -498,26 +494,28 @@ namespace burstar
 
     std::shared_ptr<og::PathGeometric> ARAStarPlanner::searchPath() const
     {
+        std::vector<StateId> ids = search_->path();
+        ids.erase(std::remove_if(ids.begin(), ids.end(), [this](StateId id) { return graph_->isTerminal(id); }),
+                  ids.end());
+        return pathThrough(latticeValues(ids));
+    }
+
+    std::vector<std::vector<double>> ARAStarPlanner::latticeValues(const std::vector<StateId> &ids) const
+    {
         const JointLattice &lattice = graph_->lattice();
         std::vector<std::vector<double>> values;
-        for (const StateId id : search_->path())
-            if (!graph_->isTerminal(id))
-            {
-                values.emplace_back(lattice.dimension());
-                lattice.copyValues(id, values.back().data());
-            }
-        std::vector<const double *> waypoints;
-        for (const auto &v : values)
-            waypoints.push_back(v.data());
-        return pathThrough(waypoints);
+        values.reserve(ids.size());
+        for (const StateId id : ids)
+        {
+            values.emplace_back(lattice.dimension());
+            lattice.copyValues(id, values.back().data());
+        }
+        return values;
     }
 
     std::shared_ptr<og::PathGeometric> ARAStarPlanner::guidePath() const
     {
-        std::vector<const double *> waypoints;
-        for (const auto &waypoint : guide_)
-            waypoints.push_back(waypoint.data());
-        return pathThrough(waypoints);
+        return pathThrough(guide_);
     }
 
     void ARAStarPlanner::offerGuide(std::chrono::steady_clock::time_point started)
@@ -695,27 +693,15 @@ namespace burstar
 
     std::vector<std::vector<double>> ARAStarPlanner::expansionSequence() const
     {
-        std::vector<std::vector<double>> states;
         if (!search_ || !graph_)
-            return states;
-        for (const StateId id : search_->expansionSequence())
-        {
-            states.emplace_back(graph_->lattice().dimension());
-            graph_->lattice().copyValues(id, states.back().data());
-        }
-        return states;
+            return {};
+        return latticeValues(search_->expansionSequence());
     }
 
     std::vector<std::vector<double>> ARAStarPlanner::expandedStates() const
     {
-        std::vector<std::vector<double>> states;
         if (!search_ || !graph_)
-            return states;
-        for (const StateId id : search_->expansionOrder())
-        {
-            states.emplace_back(graph_->lattice().dimension());
-            graph_->lattice().copyValues(id, states.back().data());
-        }
-        return states;
+            return {};
+        return latticeValues(search_->expansionOrder());
     }
 }  // namespace burstar

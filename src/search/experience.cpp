@@ -45,7 +45,7 @@ namespace burstar
     ExperienceHeuristic::ExperienceHeuristic(const JointLatticeGraph &graph,
                                              const std::vector<std::vector<double>> &path, double weight,
                                              double spacing)
-      : graph_(graph), weight_(weight), dimension_(graph.lattice().dimension())
+      : graph_(graph), weight_(weight), dimension_(graph.lattice().dimension()), values_(dimension_)
     {
         const auto &joints = graph.lattice().joints();
         for (const auto &point : path)
@@ -96,7 +96,6 @@ namespace burstar
         for (const StateId target : graph_.goalTargets())
             if (target == state)
                 return 0.0;
-        values_.resize(dimension_);
         const double *q = graph_.lattice().values(state, values_.data());
         double best = std::numeric_limits<double>::infinity();
         for (std::size_t i = 0; i < remaining_.size(); ++i)

@@ -225,6 +225,11 @@ namespace burstar
         return si_->checkMotion(from_, to_);
     }
 
+    bool JointLatticeGraph::motionValid(StateId from, StateId to)
+    {
+        return motionValid(lattice_.values(from, edgeFromValues_.data()), lattice_.values(to, edgeToValues_.data()));
+    }
+
     bool JointLatticeGraph::primitiveValid(const double *q, StateId from, StateId to, const Move &move,
                                            const double *end)
     {
@@ -478,20 +483,14 @@ namespace burstar
                 const std::size_t t = token >> 2;
                 std::uint8_t &known = connection_[std::size_t(from) * targets_.size() + t];
                 if (known == kUntried)
-                    known = motionValid(lattice_.values(from, edgeFromValues_.data()),
-                                        lattice_.values(to, edgeToValues_.data())) ?
-                                kConnected :
-                                kBlocked;
+                    known = motionValid(from, to) ? kConnected : kBlocked;
                 return known == kConnected;
             }
             case kRejoinEdge:
             {
                 std::uint8_t &known = rejoinKnown_[from];
                 if (known == kUntried)
-                    known = motionValid(lattice_.values(from, edgeFromValues_.data()),
-                                        lattice_.values(to, edgeToValues_.data())) ?
-                                kConnected :
-                                kBlocked;
+                    known = motionValid(from, to) ? kConnected : kBlocked;
                 return known == kConnected;
             }
             default:

@@ -239,7 +239,9 @@ namespace burstar
                             std::chrono::steady_clock::time_point started);
         /// An OMPL path through joint vectors of the search's space, each brought within the problem's bounds.
         std::shared_ptr<ompl::geometric::PathGeometric>
-        pathThrough(const std::vector<const double *> &waypoints) const;
+        pathThrough(const std::vector<std::vector<double>> &waypoints) const;
+        /// The joint values of these lattice states.
+        std::vector<std::vector<double>> latticeValues(const std::vector<StateId> &ids) const;
         /// The search's path and the guide's, as OMPL paths.
         std::shared_ptr<ompl::geometric::PathGeometric> searchPath() const;
         std::shared_ptr<ompl::geometric::PathGeometric> guidePath() const;
@@ -318,8 +320,6 @@ namespace burstar
         std::vector<std::vector<double>> guide_;  ///< the last guide path (empty: none)
         /// The guide's planner, kept until clear() with the trees it grew: freeing them is not a solve's work.
         std::unique_ptr<GuideTree> guideTree_;
-        ompl::base::SpaceInformationPtr guideTreeSi_;   ///< what guideTree_ was made for
-        const JointVectorMap *guideTreeMap_{nullptr};
         GuideTree::Statistics guideStatistics_;
         ompl::base::PathPtr bestPath_;  ///< the best path of this query by the objective, null before one
         bool exhausted_{false};

@@ -76,6 +76,11 @@ namespace burstar
         /// As if made anew with this seed and these options for the same space information and map (whose
         /// validity checker is looked up again), but keeping the memory of the trees grown so far.
         void reset(std::uint32_t seed, const Options &options);
+        /// Whether it was made for this space information and map (reset() serves them, else make a new one).
+        bool serves(const ompl::base::SpaceInformationPtr &si, const JointVectorMap &map) const
+        {
+            return si_ == si && &map_ == &map;
+        }
 
         /// A collision-free path from start to goal, or empty when none was found before stop() said stop or
         /// maxIterations ran out. Shortcut (and its corners cut, with cutCorners) unless shortcutAttempts is 0.

@@ -98,6 +98,8 @@ namespace burstar
         // (JointLattice::target() when it was made).
         double moveCost(const double *q, StateId from, StateId to, const double *end) const;
         bool motionValid(const double *from, const double *to);
+        // The same between two states, their values taken into the edge buffers.
+        bool motionValid(StateId from, StateId to);
         // end: where the move ends (the target's values on an anchored grid, bit for bit; the authors' lattice
         // checks to there rather than to the values the target keeps).
         // q: from's values.
