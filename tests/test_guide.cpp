@@ -341,8 +341,9 @@ TEST_F(GuideTest, EveryCertifiedMotionIsFreeWhenCheckedDensely)
 
 namespace
 {
-    // Every certified edge of the guide's unshortened path re-checked densely; every edge of the returned path
-    // passes the motion validator; the path runs from start to goal.
+    // Every certified edge of the guide's unshortened path re-checked densely, and every other edge (a checked
+    // step, perhaps certified in part from its far end) passes the motion validator, as does every edge of the
+    // returned path; the path runs from start to goal.
     void expectValidGuide(burstar::GuideTree &tree, const std::vector<std::vector<double>> &path,
                           const burstar::PlanningProblem &problem)
     {
@@ -352,10 +353,17 @@ namespace
         const auto &raw = tree.unshortenedPath();
         ASSERT_EQ(tree.certifiedEdges().size() + 1, raw.size());
         std::size_t certified = 0;
+        const auto si = problem.setup->getSpaceInformation();
+        ob::ScopedState<> a(si), b(si);
         for (std::size_t i = 0; i + 1 < raw.size(); ++i)
         {
             if (!tree.certifiedEdges()[i])
+            {
+                problem.checker->jointMap().fromVector(raw[i].data(), a.get());
+                problem.checker->jointMap().fromVector(raw[i + 1].data(), b.get());
+                ASSERT_TRUE(si->checkMotion(a.get(), b.get())) << "checked edge " << i;
                 continue;
+            }
             ++certified;
             std::vector<double> delta(raw[i].size());
             for (std::size_t j = 0; j < delta.size(); ++j)
@@ -363,8 +371,6 @@ namespace
             ASSERT_TRUE(denselyFree(*problem.checker, raw[i], delta, 1.0)) << "certified edge " << i;
         }
         EXPECT_GT(certified, 0u) << "no certified edge: the guide grew no spine on its path";
-        const auto si = problem.setup->getSpaceInformation();
-        ob::ScopedState<> a(si), b(si);
         for (std::size_t i = 0; i + 1 < path.size(); ++i)
         {
             problem.checker->jointMap().fromVector(path[i].data(), a.get());
@@ -376,6 +382,7 @@ namespace
 
 TEST_F(GuideTest, GuidesOnThePapersArmsAreCollisionFreeAndRepeat)
 {
+    std::size_t walkedSteps = 0;
     for (int dof : {2, 7})
         for (int scene = 1; scene <= 3; ++scene)
             for (std::uint32_t seed : {1u, 2u})
@@ -389,6 +396,7 @@ TEST_F(GuideTest, GuidesOnThePapersArmsAreCollisionFreeAndRepeat)
                 const auto path = tree.solve(problem.start, problem.goal, [] { return false; });
                 EXPECT_TRUE(tree.statistics().burs);
                 expectValidGuide(tree, path, problem);
+                walkedSteps += tree.statistics().walkedSteps;
                 burstar::GuideTree again(si, problem.checker->jointMap(), seed, {});
                 EXPECT_EQ(again.solve(problem.start, problem.goal, [] { return false; }), path);
                 EXPECT_EQ(again.statistics().distanceQueries, tree.statistics().distanceQueries);
@@ -402,6 +410,7 @@ TEST_F(GuideTest, GuidesOnThePapersArmsAreCollisionFreeAndRepeat)
                 EXPECT_EQ(tree.statistics().distanceQueries, queries);
                 expectValidGuide(tree, path, problem);
             }
+    EXPECT_GT(walkedSteps, 0u) << "no checked step was certified in part from its far end: that went untested";
 }
 
 TEST_F(GuideTest, GuidesOnThePandaAreFreeOfWorldAndSelfContact)
@@ -697,6 +706,55 @@ TEST_F(GuideTest, GuideSpinesSetsTheSpinesPerBurOfThePlannersGuide)
         EXPECT_FALSE(accepted) << bad;
     }
     EXPECT_EQ(planner->getGuideSpines(), 2u);
+}
+
+TEST_F(GuideTest, GuideShortcutsSetsTheShortcutAttemptsOfThePlannersGuide)
+{
+    // guide_shortcuts reaches the planner's guide tree: its guide is the tree's with that many attempts, and with
+    // none (and no corner cuts) it is the tree's path as grown.
+    auto problem = burstar_test::loadPlanar(7, 2);
+    const auto si = problem.setup->getSpaceInformation();
+    si->setup();
+    for (const unsigned int attempts : {0u, 10u, 100u})
+    {
+        SCOPED_TRACE(std::to_string(attempts) + " attempts");
+        burstar::GuideTree::Options options;
+        options.shortcutAttempts = attempts;
+        options.cutCorners = false;
+        burstar::GuideTree tree(si, problem.checker->jointMap(), 3, options);
+        const auto path = tree.solve(problem.start, problem.goal, [] { return false; });
+        ASSERT_FALSE(path.empty());
+        EXPECT_EQ(path.size() == tree.unshortenedPath().size(), attempts == 0);
+
+        auto planner = std::make_shared<burstar::BurARAstar>(si);
+        ASSERT_TRUE(planner->params().setParam("guide_shortcuts", std::to_string(attempts)));
+        ASSERT_TRUE(planner->params().setParam("guide_corners", "0"));
+        EXPECT_EQ(planner->getGuideShortcuts(), attempts);
+        ASSERT_TRUE(planner->params().setParam("seed", "3"));
+        planner->setRepairTime(0.0);
+        problem.setup->setPlanner(planner);
+        problem.setup->setup();
+        ASSERT_EQ(problem.setup->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+        // The first solution is the guide path itself.
+        EXPECT_EQ(problem.setup->getSolutionPath().getStateCount(), path.size());
+        EXPECT_EQ(planner->guideStatistics().distanceQueries, tree.statistics().distanceQueries);
+        problem.setup->clear();
+    }
+    auto planner = std::make_shared<burstar::BurARAstar>(si);
+    for (const char *bad : {"100001", "many", "-1"})
+    {
+        bool accepted = true;
+        try
+        {
+            accepted = planner->params().setParam("guide_shortcuts", bad);
+        }
+        catch (const ompl::Exception &)
+        {
+            accepted = false;
+        }
+        EXPECT_FALSE(accepted) << bad;
+    }
+    EXPECT_EQ(planner->getGuideShortcuts(), 100u);
 }
 
 TEST_F(GuideTest, GuideCornersTurnsTheGuidesCornerCutsOnAndOff)

@@ -81,6 +81,9 @@ namespace burstar
         planner_params::declareWholeNumber<unsigned int>(
             *this, "guide_spines", [this](unsigned int spines) { setGuideSpines(spines); },
             [this] { return getGuideSpines(); }, 1u, "1:1:64");
+        planner_params::declareWholeNumber<unsigned int>(
+            *this, "guide_shortcuts", [this](unsigned int attempts) { setGuideShortcuts(attempts); },
+            [this] { return getGuideShortcuts(); }, 0u, "0:10:1000");
         planner_params::declareTrueFalse(
             *this, "guide_corners", [this](bool enabled) { setGuideCorners(enabled); },
             [this] { return getGuideCorners(); });
@@ -202,6 +205,14 @@ namespace burstar
             throw ompl::Exception(getName() + ": guide_spines: expected a whole number from 1 to 64, got " +
                                   std::to_string(spines));
         guideSpines_ = spines;
+    }
+
+    void ARAStarPlanner::setGuideShortcuts(unsigned int attempts)
+    {
+        if (attempts > 100000)
+            throw ompl::Exception(getName() + ": guide_shortcuts: expected a whole number from 0 to 100000, got " +
+                                  std::to_string(attempts));
+        guideShortcuts_ = attempts;
     }
 
     void ARAStarPlanner::setPreset(const std::string &preset)
@@ -402,6 +413,7 @@ namespace burstar
             GuideTree::Options options;
             options.spines = guideSpines_;
             options.cutCorners = guideCorners_;
+            options.shortcutAttempts = guideShortcuts_;
             if (guideTree_ && guideTree_->serves(searchSi_, *searchMap_))
                 guideTree_->reset(seed_, options);
             else

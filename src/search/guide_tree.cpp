@@ -71,6 +71,8 @@ namespace burstar
       , walkStep_(n_)
       , toMiddle_(n_)
       , toEnd_(n_)
+      , probeDelta_(n_)
+      , probeState_(n_)
       , fromStart_(new Tree{n_, {}, {}, {}, {}, {}, 0, {}, nullptr})
       , fromGoal_(new Tree{n_, {}, {}, {}, {}, {}, 0, {}, nullptr})
     {
@@ -188,6 +190,12 @@ namespace burstar
         for (unsigned int k = 0; open[0] || open[1]; ++k)
         {
             const int side = open[k % 2] ? int(k % 2) : 1 - int(k % 2);
+            // The spine budget is looked at before a query is paid for.
+            if (spines[side] > options_.walkSpines)
+            {
+                open[side] = false;
+                continue;
+            }
             if (!front[side])
             {
                 advance(p, walkDelta_.data(), side == 0 ? low : high, walkState_.data());
@@ -196,15 +204,17 @@ namespace burstar
                 if (!(front[side]->clearance > 0.0))
                     return false;
             }
-            if (!bursAt(front[side]) || spines[side]++ > options_.walkSpines)
+            if (!bursAt(front[side]))
             {
                 open[side] = false;
                 continue;
             }
+            ++spines[side];
             const double span = high - low;
             for (std::size_t j = 0; j < n_; ++j)
                 walkStep_[j] = (side == 0 ? span : -span) * walkDelta_[j];
             const double t = certificate_->reach(*front[side], walkStep_.data());
+            statistics_.walkedSpines += t > 0.0;
             if (t >= 1.0)
             {
                 ++statistics_.certifiedMotions;
@@ -218,6 +228,25 @@ namespace burstar
         advance(p, walkDelta_.data(), low, walkState_.data());
         advance(p, walkDelta_.data(), high, walkStep_.data());
         return motionValid(walkState_.data(), walkStep_.data());
+    }
+
+    bool GuideTree::coarselyFree(const double *p, const double *q)
+    {
+        // The motion validator's first states, in its order: the middle, then the middles of the halves, and so
+        // on for probeLevels levels. A blocked motion is almost always found among them, for a few checks,
+        // before the distance queries that certify a free one are paid for.
+        difference(p, q, probeDelta_.data());
+        for (unsigned int level = 1; level <= options_.probeLevels; ++level)
+        {
+            const unsigned int parts = 1u << level;
+            for (unsigned int k = 1; k < parts; k += 2)
+            {
+                advance(p, probeDelta_.data(), double(k) / double(parts), probeState_.data());
+                if (!stateValid(probeState_.data()))
+                    return false;
+            }
+        }
+        return true;
     }
 
     const ClearanceReport &GuideTree::query(const double *q, ClearanceReport &out)
@@ -274,9 +303,29 @@ namespace burstar
             advance(tree.node(near), delta_.data(), range_ / d, step_.data());
         }
         ++statistics_.checkedSteps;
-        if (!motionValid(tree.node(near), step_.data()))
+        if (!certificate_)
+        {
+            if (!motionValid(tree.node(near), step_.data()))
+                return Extend::Trapped;
+            added = addNode(tree, step_.data(), near, false);
+            return reaches ? Extend::Reached : Extend::Advanced;
+        }
+        // The step leaves a node too near the world for spines, but its far end may lie in the open. Most steps
+        // are blocked, and found so by the end state or the coarse states; a free one is certified from its far
+        // end by spines as far as they reach, and only the rest is checked state by state. The far end's query
+        // becomes the new node's report, which its own growth would ask for anyway.
+        if (!stateValid(step_.data()) || !coarselyFree(tree.node(near), step_.data()))
             return Extend::Trapped;
+        if (tree.reportsUsed == tree.reports.size())
+            tree.reports.emplace_back();
+        ClearanceReport &endReport = tree.reports[tree.reportsUsed];
+        query(step_.data(), endReport);
+        const std::size_t walked = statistics_.walkedSpines;
+        if (!segmentFree(tree.node(near), nullptr, false, step_.data(), &endReport, true))
+            return Extend::Trapped;
+        statistics_.walkedSteps += statistics_.walkedSpines != walked;
         added = addNode(tree, step_.data(), near, false);
+        tree.reportOf[added] = tree.reportsUsed++;
         return reaches ? Extend::Reached : Extend::Advanced;
     }
 
@@ -526,7 +575,8 @@ namespace burstar
             else if (!certificate_)
                 valid = motionValid(path[i].data(), path[j].data());
             else
-                valid = segmentFree(path[i].data(), &reportAt(i), true, path[j].data(), &reportAt(j), true);
+                valid = coarselyFree(path[i].data(), path[j].data()) &&
+                        segmentFree(path[i].data(), &reportAt(i), true, path[j].data(), &reportAt(j), true);
             if (!valid)
                 blocked.insert(pair);
             else
@@ -558,7 +608,8 @@ namespace burstar
                 advance(corner.data(), back.data(), t, p.data());
                 advance(corner.data(), ahead.data(), t, q.data());
                 // p becomes a waypoint: the motion validator assumes its first state valid, so p is checked.
-                cut = certificate_ ? segmentFree(p.data(), nullptr, true, q.data(), nullptr, true)
+                cut = certificate_ ? coarselyFree(p.data(), q.data()) &&
+                                         segmentFree(p.data(), nullptr, true, q.data(), nullptr, true)
                                    : stateValid(p.data()) && motionValid(p.data(), q.data());
             }
             if (!cut)

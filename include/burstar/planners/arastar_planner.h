@@ -90,6 +90,9 @@ namespace burstar
         /// query and grow larger trees.
         void setGuideSpines(unsigned int spines);
         unsigned int getGuideSpines() const { return guideSpines_; }
+        /// Random shortcut attempts on the guide path (GuideTree::Options::shortcutAttempts), 0 to 100,000; 0: none.
+        void setGuideShortcuts(unsigned int attempts);
+        unsigned int getGuideShortcuts() const { return guideShortcuts_; }
         /// Whether the guide path's corners are cut after its shortcuts (GuideTree::Options::cutCorners; true by
         /// default): shorter guides for a few more checks.
         void setGuideCorners(bool enabled) { guideCorners_ = enabled; }
@@ -280,6 +283,7 @@ namespace burstar
         double guideTimeLimit_{std::numeric_limits<double>::infinity()};  ///< guide_time; inf: until the solve stops
         unsigned int guideSpines_{GuideTree::Options().spines};  ///< guide_spines
         bool guideCorners_{GuideTree::Options().cutCorners};      ///< guide_corners
+        unsigned int guideShortcuts_{GuideTree::Options().shortcutAttempts};  ///< guide_shortcuts
         double guideTime_{0.0};
         std::size_t guideWaypoints_{0};
         double experienceWeightUsed_{0.0};  ///< ε_E of the last guide, raised from experienceWeight_ if needed

@@ -21,9 +21,10 @@ namespace burstar
     /// towards the random sample and towards random states around it, each as long as the query certifies
     /// (SpineCertificate), so no spine is edge-checked. The other tree connects by spines towards the new node,
     /// one distance query each. Nodes within d_crit of the world, and every node without a provider, grow by
-    /// RRT-Connect's steps, each checked by the motion validator. Nearest neighbours come from OMPL's GNAT.
-    /// Every edge of the returned path is thus certified or checked; random shortcuts then shorten it (their
-    /// ends certified from the waypoints' reports where possible, the rest checked).
+    /// RRT-Connect's steps; with a provider, a step that passes its coarse states is certified by spines from its
+    /// far end as far as they reach, and the rest is checked by the motion validator. Nearest neighbours come
+    /// from OMPL's GNAT. Every edge of the returned path is thus certified or checked; random shortcuts then
+    /// shorten it (their ends certified from the waypoints' reports where possible, the rest checked).
     ///
     /// Deterministic for a given seed: every random draw comes from one generator in a fixed order, and the
     /// nearest-neighbour answers are exact.
@@ -50,6 +51,10 @@ namespace burstar
             /// query) per end, and none once a spine was shorter than walkMinimum (rad).
             unsigned int walkSpines{4};
             double walkMinimum{0.035};
+            /// Before a motion is certified by spines, the motion validator's states of its first probeLevels
+            /// bisection levels (2^probeLevels - 1 states) are checked: a blocked motion costs a few state checks
+            /// instead of distance queries.
+            unsigned int probeLevels{3};
         };
 
         struct Statistics
@@ -62,7 +67,9 @@ namespace burstar
             std::size_t spines{0};  ///< certified spines added as edges
             double spineLength{0.0};  ///< their total length (rad)
             std::size_t checkedSteps{0};
+            std::size_t walkedSteps{0};  ///< checked steps certified in part by spines from their far end
             std::size_t certifiedMotions{0};  ///< motions found free by spines alone, without a motion check
+            std::size_t walkedSpines{0};      ///< spines that certified a part of a motion (shortcuts, steps)
             std::size_t cornersCut{0};
             std::size_t straightShortcuts{0};  ///< shortcuts along spines in one straight line, taken unchecked
         };
@@ -113,6 +120,8 @@ namespace burstar
         // from), the rest checked.
         bool segmentFree(const double *p, const ClearanceReport *fromP, bool walkP, const double *q,
                          const ClearanceReport *fromQ, bool walkQ);
+        // Whether the coarse states of the motion p -> q (Options::probeLevels) are valid.
+        bool coarselyFree(const double *p, const double *q);
         // The report of tree node i, queried on first use; null when burs are off.
         const ClearanceReport *report(Tree &tree, std::size_t node);
         const ClearanceReport &query(const double *q, ClearanceReport &out);
@@ -155,6 +164,7 @@ namespace burstar
         std::vector<double> sample_, target_, delta_, step_, query_;
         std::vector<double> walkDelta_, walkState_, walkStep_;
         std::vector<double> toMiddle_, toEnd_;
+        std::vector<double> probeDelta_, probeState_;
         ClearanceReport walkReport_[2];
         ClearanceReport scratchReport_;
         std::vector<const ClearanceReport *> pathReports_;  ///< per waypoint of the path: its report, if queried
