@@ -466,6 +466,85 @@ TEST_F(GuideTest, ShortcutsAlongStraightSpinesAndCutCornersAreFree)
 
 namespace
 {
+    // Every edge of the path passes the motion validator, and the path runs from start to goal.
+    void expectCheckedPath(const std::vector<std::vector<double>> &path, const burstar::PlanningProblem &problem)
+    {
+        ASSERT_FALSE(path.empty());
+        EXPECT_EQ(path.front(), problem.start);
+        EXPECT_EQ(path.back(), problem.goal);
+        const auto si = problem.setup->getSpaceInformation();
+        ob::ScopedState<> a(si), b(si);
+        for (std::size_t i = 0; i + 1 < path.size(); ++i)
+        {
+            problem.checker->jointMap().fromVector(path[i].data(), a.get());
+            problem.checker->jointMap().fromVector(path[i + 1].data(), b.get());
+            ASSERT_TRUE(si->checkMotion(a.get(), b.get())) << "edge " << i << " of " << path.size() - 1;
+        }
+    }
+}  // namespace
+
+TEST_F(GuideTest, ShortcutsTakenOnTheirCoarseStatesAreUndoneWhenBlocked)
+{
+    // A shortcut is taken on its coarse states and checked in full only if it is still on the path at the end.
+    // With no coarse states at all every shortcut is taken so, and the blocked ones must give back what they
+    // replaced (perhaps other unchecked shortcuts, in turn).
+    std::vector<std::pair<std::string, burstar::PlanningProblem>> problems;
+    problems.emplace_back("box_panda", burstar_test::loadPanda("box_panda"));
+    for (int dof : {2, 7})
+        for (int scene = 1; scene <= 3; ++scene)
+            problems.emplace_back(std::to_string(dof) + "-DoF scene " + std::to_string(scene),
+                                  burstar_test::loadPlanar(dof, scene));
+    std::size_t undone = 0;
+    for (auto &[name, problem] : problems)
+        for (std::uint32_t seed = 1; seed <= 3; ++seed)
+        {
+            SCOPED_TRACE(name + " seed " + std::to_string(seed));
+            const auto si = problem.setup->getSpaceInformation();
+            si->setup();
+            burstar::GuideTree::Options options;
+            options.probeLevels = 0;
+            burstar::GuideTree tree(si, problem.checker->jointMap(), seed, options);
+            const auto path = tree.solve(problem.start, problem.goal, [] { return false; });
+            expectCheckedPath(path, problem);
+            undone += tree.statistics().shortcutsUndone;
+        }
+    EXPECT_GT(undone, 0u) << "no shortcut was undone: that went untested";
+}
+
+TEST_F(GuideTest, AGuideStoppedWhileShorteningReturnsACheckedPath)
+{
+    // A stop request in the shortcuts, in their final checks or in the corner cuts: the path returned is still
+    // checked edge by edge (the unchecked shortcuts give back what they replaced), or empty if the trees had not
+    // met. Without coarse states many shortcuts are taken that are blocked.
+    auto problem = burstar_test::loadPlanar(7, 2);
+    const auto si = problem.setup->getSpaceInformation();
+    si->setup();
+    burstar::GuideTree::Options options;
+    options.probeLevels = 0;
+    burstar::GuideTree tree(si, problem.checker->jointMap(), 1, options);
+    std::size_t polls = 0;
+    const auto whole = tree.solve(problem.start, problem.goal, [&] { return ++polls, false; });
+    expectCheckedPath(whole, problem);
+    ASSERT_GT(tree.statistics().shortcutsUndone, 0u);
+    std::size_t shorter = 0, returned = 0;
+    for (std::size_t stopAt = 1; stopAt <= polls; ++stopAt)
+    {
+        SCOPED_TRACE("stop at poll " + std::to_string(stopAt) + " of " + std::to_string(polls));
+        tree.reset(1, options);
+        std::size_t poll = 0;
+        const auto path = tree.solve(problem.start, problem.goal, [&] { return ++poll >= stopAt; });
+        if (path.empty())
+            continue;
+        ++returned;
+        expectCheckedPath(path, problem);
+        shorter += path.size() < tree.unshortenedPath().size();
+    }
+    EXPECT_GT(returned, 0u);
+    EXPECT_GT(shorter, 0u) << "no stopped guide was shortened at all: the stop came too early to test anything";
+}
+
+namespace
+{
     // A generic provider: a point in R^n among balls. Each coordinate moves the point at unit speed, and no
     // coordinate changes another's radius, so the coupling has no distal pairs; the motion's displacement is
     // |delta| <= sum |delta_j|.

@@ -548,10 +548,46 @@ namespace burstar
         std::vector<std::size_t> number(path.size());
         std::iota(number.begin(), number.end(), std::size_t(0));
         std::unordered_set<std::uint64_t> blocked;
+        const auto pairOf = [&](std::size_t i, std::size_t j)
+        { return std::uint64_t(number[i]) << 32 | std::uint64_t(number[j]); };
         // A shortcut inside a straight run of spines is those spines: free without a check. A shortcut that is
         // not becomes an edge of a run of its own.
         std::vector<std::size_t> run = straightRuns(path);
         std::size_t nextRun = run.size();
+        // A shortcut that passes its coarse states is taken at once and checked in full only if it is still on
+        // the path when the attempts are over: most are cut again by later shortcuts, and their checks would be
+        // lost. Each taken shortcut keeps what it replaced, which is put back if it turns out blocked.
+        struct Replaced
+        {
+            std::vector<std::vector<double>> waypoints;
+            std::vector<std::size_t> number;
+            std::vector<const ClearanceReport *> reports;
+            std::vector<std::size_t> run, unchecked;  ///< per replaced edge
+        };
+        constexpr std::size_t kChecked = kNone;
+        std::vector<Replaced> replaced;
+        std::vector<std::size_t> unchecked(path.size() - 1, kChecked);  ///< per edge: kChecked or its Replaced
+        const auto take = [&](std::size_t i, std::size_t j, std::size_t edgeRun, std::size_t edgeUnchecked)
+        {
+            const auto first = std::ptrdiff_t(i) + 1, last = std::ptrdiff_t(j);
+            if (edgeUnchecked != kChecked)
+            {
+                Replaced &r = replaced[edgeUnchecked];
+                r.waypoints.assign(std::make_move_iterator(path.begin() + first),
+                                   std::make_move_iterator(path.begin() + last));
+                r.number.assign(number.begin() + first, number.begin() + last);
+                r.reports.assign(pathReports_.begin() + first, pathReports_.begin() + last);
+                r.run.assign(run.begin() + first - 1, run.begin() + last);
+                r.unchecked.assign(unchecked.begin() + first - 1, unchecked.begin() + last);
+            }
+            path.erase(path.begin() + first, path.begin() + last);
+            number.erase(number.begin() + first, number.begin() + last);
+            pathReports_.erase(pathReports_.begin() + first, pathReports_.begin() + last);
+            run.erase(run.begin() + first, run.begin() + last);
+            unchecked.erase(unchecked.begin() + first, unchecked.begin() + last);
+            run[i] = edgeRun;
+            unchecked[i] = edgeUnchecked;
+        };
         // stop is polled between attempts: the motion checks of long segments add up to tens of milliseconds,
         // and a stop request must not wait for them.
         for (unsigned int k = 0; k < options_.shortcutAttempts && path.size() > 2 && !stop(); ++k)
@@ -560,35 +596,52 @@ namespace burstar
             std::size_t i = pick(rng_), j = pick(rng_);
             if (i > j)
                 std::swap(i, j);
-            if (j < i + 2)
+            if (j < i + 2 || blocked.count(pairOf(i, j)))
                 continue;
-            const std::uint64_t pair = std::uint64_t(number[i]) << 32 | std::uint64_t(number[j]);
-            if (blocked.count(pair))
-                continue;
-            const bool straight = run[i] == run[j - 1];
-            bool valid;
-            if (straight)
+            if (run[i] == run[j - 1])
             {
-                valid = true;
                 ++statistics_.straightShortcuts;
+                take(i, j, run[i], kChecked);
             }
-            else if (!certificate_)
-                valid = motionValid(path[i].data(), path[j].data());
-            else
-                valid = coarselyFree(path[i].data(), path[j].data()) &&
-                        segmentFree(path[i].data(), &reportAt(i), true, path[j].data(), &reportAt(j), true);
-            if (!valid)
-                blocked.insert(pair);
-            else
+            else if (coarselyFree(path[i].data(), path[j].data()))
             {
-                const auto first = std::ptrdiff_t(i) + 1, last = std::ptrdiff_t(j);
-                path.erase(path.begin() + first, path.begin() + last);
-                number.erase(number.begin() + first, number.begin() + last);
-                pathReports_.erase(pathReports_.begin() + first, pathReports_.begin() + last);
-                run.erase(run.begin() + first, run.begin() + last);
-                if (!straight)
-                    run[i] = nextRun++;
+                replaced.emplace_back();
+                take(i, j, nextRun++, replaced.size() - 1);
             }
+            else
+                blocked.insert(pairOf(i, j));
+        }
+        // The taken shortcuts still on the path, checked in full; a blocked one gives back what it replaced,
+        // whose own unchecked edges come next. After a stop request nothing more is checked: every unchecked
+        // edge gives back its edges, down to the unshortened path's.
+        for (std::size_t e = 0; e + 1 < path.size();)
+        {
+            if (unchecked[e] == kChecked)
+            {
+                ++e;
+                continue;
+            }
+            const bool free = !stop() && (certificate_ ? segmentFree(path[e].data(), &reportAt(e), true,
+                                                                     path[e + 1].data(), &reportAt(e + 1), true)
+                                                       : motionValid(path[e].data(), path[e + 1].data()));
+            if (free)
+            {
+                unchecked[e] = kChecked;
+                ++e;
+                continue;
+            }
+            ++statistics_.shortcutsUndone;
+            blocked.insert(pairOf(e, e + 1));
+            Replaced &r = replaced[unchecked[e]];
+            const auto at = std::ptrdiff_t(e) + 1;
+            path.insert(path.begin() + at, std::make_move_iterator(r.waypoints.begin()),
+                        std::make_move_iterator(r.waypoints.end()));
+            number.insert(number.begin() + at, r.number.begin(), r.number.end());
+            pathReports_.insert(pathReports_.begin() + at, r.reports.begin(), r.reports.end());
+            run[e] = r.run.front();
+            run.insert(run.begin() + at, r.run.begin() + 1, r.run.end());
+            unchecked[e] = r.unchecked.front();
+            unchecked.insert(unchecked.begin() + at, r.unchecked.begin() + 1, r.unchecked.end());
         }
         if (options_.cutCorners)
             cutCornersOf(path, stop);

@@ -72,6 +72,7 @@ namespace burstar
             std::size_t walkedSpines{0};      ///< spines that certified a part of a motion (shortcuts, steps)
             std::size_t cornersCut{0};
             std::size_t straightShortcuts{0};  ///< shortcuts along spines in one straight line, taken unchecked
+            std::size_t shortcutsUndone{0};    ///< shortcuts taken on their coarse states and found blocked
         };
 
         GuideTree(const ompl::base::SpaceInformationPtr &si, const JointVectorMap &map, std::uint32_t seed,
