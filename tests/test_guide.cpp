@@ -341,9 +341,9 @@ TEST_F(GuideTest, EveryCertifiedMotionIsFreeWhenCheckedDensely)
 
 namespace
 {
-    // Every certified edge of the guide's unshortened path re-checked densely, and every other edge (a checked
-    // step, perhaps certified in part from its far end) passes the motion validator, as does every edge of the
-    // returned path; the path runs from start to goal.
+    // Every certified edge of the guide's unshortened path re-checked densely (its other edges are steps, perhaps
+    // taken lazily and cut by a shortcut before they were checked); every edge of the returned path passes the
+    // motion validator; the path runs from start to goal.
     void expectValidGuide(burstar::GuideTree &tree, const std::vector<std::vector<double>> &path,
                           const burstar::PlanningProblem &problem)
     {
@@ -358,12 +358,7 @@ namespace
         for (std::size_t i = 0; i + 1 < raw.size(); ++i)
         {
             if (!tree.certifiedEdges()[i])
-            {
-                problem.checker->jointMap().fromVector(raw[i].data(), a.get());
-                problem.checker->jointMap().fromVector(raw[i + 1].data(), b.get());
-                ASSERT_TRUE(si->checkMotion(a.get(), b.get())) << "checked edge " << i;
                 continue;
-            }
             ++certified;
             std::vector<double> delta(raw[i].size());
             for (std::size_t j = 0; j < delta.size(); ++j)
@@ -382,7 +377,7 @@ namespace
 
 TEST_F(GuideTest, GuidesOnThePapersArmsAreCollisionFreeAndRepeat)
 {
-    std::size_t walkedSteps = 0;
+    std::size_t lazySteps = 0;
     for (int dof : {2, 7})
         for (int scene = 1; scene <= 3; ++scene)
             for (std::uint32_t seed : {1u, 2u})
@@ -396,7 +391,7 @@ TEST_F(GuideTest, GuidesOnThePapersArmsAreCollisionFreeAndRepeat)
                 const auto path = tree.solve(problem.start, problem.goal, [] { return false; });
                 EXPECT_TRUE(tree.statistics().burs);
                 expectValidGuide(tree, path, problem);
-                walkedSteps += tree.statistics().walkedSteps;
+                lazySteps += tree.statistics().lazySteps;
                 burstar::GuideTree again(si, problem.checker->jointMap(), seed, {});
                 EXPECT_EQ(again.solve(problem.start, problem.goal, [] { return false; }), path);
                 EXPECT_EQ(again.statistics().distanceQueries, tree.statistics().distanceQueries);
@@ -410,7 +405,7 @@ TEST_F(GuideTest, GuidesOnThePapersArmsAreCollisionFreeAndRepeat)
                 EXPECT_EQ(tree.statistics().distanceQueries, queries);
                 expectValidGuide(tree, path, problem);
             }
-    EXPECT_GT(walkedSteps, 0u) << "no checked step was certified in part from its far end: that went untested";
+    EXPECT_GT(lazySteps, 0u) << "no step was taken lazily: that went untested";
 }
 
 TEST_F(GuideTest, GuidesOnThePandaAreFreeOfWorldAndSelfContact)
@@ -485,16 +480,17 @@ namespace
 
 TEST_F(GuideTest, ShortcutsTakenOnTheirCoarseStatesAreUndoneWhenBlocked)
 {
-    // A shortcut is taken on its coarse states and checked in full only if it is still on the path at the end.
-    // With no coarse states at all every shortcut is taken so, and the blocked ones must give back what they
-    // replaced (perhaps other unchecked shortcuts, in turn).
+    // A shortcut is taken on its coarse states and checked in full only if it is still on the path at the end;
+    // so is a step of the trees. With no coarse states at all every shortcut is taken so, and the blocked ones
+    // must give back what they replaced (perhaps other unchecked shortcuts, in turn); every step is taken on its
+    // end state alone, and a blocked one on the trees' path must be cut from its tree and the trees grow on.
     std::vector<std::pair<std::string, burstar::PlanningProblem>> problems;
     problems.emplace_back("box_panda", burstar_test::loadPanda("box_panda"));
     for (int dof : {2, 7})
         for (int scene = 1; scene <= 3; ++scene)
             problems.emplace_back(std::to_string(dof) + "-DoF scene " + std::to_string(scene),
                                   burstar_test::loadPlanar(dof, scene));
-    std::size_t undone = 0;
+    std::size_t shortcutsUndone = 0, stepsUndone = 0;
     for (auto &[name, problem] : problems)
         for (std::uint32_t seed = 1; seed <= 3; ++seed)
         {
@@ -503,12 +499,15 @@ TEST_F(GuideTest, ShortcutsTakenOnTheirCoarseStatesAreUndoneWhenBlocked)
             si->setup();
             burstar::GuideTree::Options options;
             options.probeLevels = 0;
+            options.lazySpacing = 1e9;
             burstar::GuideTree tree(si, problem.checker->jointMap(), seed, options);
             const auto path = tree.solve(problem.start, problem.goal, [] { return false; });
             expectCheckedPath(path, problem);
-            undone += tree.statistics().shortcutsUndone;
+            shortcutsUndone += tree.statistics().shortcutsUndone;
+            stepsUndone += tree.statistics().stepsUndone;
         }
-    EXPECT_GT(undone, 0u) << "no shortcut was undone: that went untested";
+    EXPECT_GT(shortcutsUndone, 0u) << "no shortcut was undone: that went untested";
+    EXPECT_GT(stepsUndone, 0u) << "no step of the trees' path was found blocked: that went untested";
 }
 
 TEST_F(GuideTest, AGuideStoppedWhileShorteningReturnsACheckedPath)
@@ -521,11 +520,13 @@ TEST_F(GuideTest, AGuideStoppedWhileShorteningReturnsACheckedPath)
     si->setup();
     burstar::GuideTree::Options options;
     options.probeLevels = 0;
+    options.lazySpacing = 1e9;
     burstar::GuideTree tree(si, problem.checker->jointMap(), 1, options);
     std::size_t polls = 0;
     const auto whole = tree.solve(problem.start, problem.goal, [&] { return ++polls, false; });
     expectCheckedPath(whole, problem);
     ASSERT_GT(tree.statistics().shortcutsUndone, 0u);
+    ASSERT_GT(tree.statistics().stepsUndone, 0u);
     std::size_t shorter = 0, returned = 0;
     for (std::size_t stopAt = 1; stopAt <= polls; ++stopAt)
     {

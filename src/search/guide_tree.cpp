@@ -32,6 +32,7 @@ namespace burstar
         std::vector<double> nodes;
         std::vector<std::size_t> parent;
         std::vector<char> certified;
+        std::vector<char> lazy;  ///< the edge to the parent was taken on its coarse states, not yet checked
         std::vector<std::size_t> reportOf;
         std::deque<ClearanceReport> reports;  ///< a deque: references stay valid as it grows
         std::size_t reportsUsed{0};           ///< reports beyond this are earlier solves', kept for their memory
@@ -45,6 +46,7 @@ namespace burstar
             nodes.clear();
             parent.clear();
             certified.clear();
+            lazy.clear();
             reportOf.clear();
             reportsUsed = 0;
             nearest.clear();
@@ -73,8 +75,8 @@ namespace burstar
       , toEnd_(n_)
       , probeDelta_(n_)
       , probeState_(n_)
-      , fromStart_(new Tree{n_, {}, {}, {}, {}, {}, 0, {}, nullptr})
-      , fromGoal_(new Tree{n_, {}, {}, {}, {}, {}, 0, {}, nullptr})
+      , fromStart_(new Tree{n_, {}, {}, {}, {}, {}, {}, 0, {}, nullptr})
+      , fromGoal_(new Tree{n_, {}, {}, {}, {}, {}, {}, 0, {}, nullptr})
     {
         for (std::size_t j = 0; j < n_; ++j)
             anyWraps_ = anyWraps_ || map_.wraps(j);
@@ -230,13 +232,13 @@ namespace burstar
         return motionValid(walkState_.data(), walkStep_.data());
     }
 
-    bool GuideTree::coarselyFree(const double *p, const double *q)
+    bool GuideTree::coarselyFree(const double *p, const double *q, unsigned int levels)
     {
         // The motion validator's first states, in its order: the middle, then the middles of the halves, and so
-        // on for probeLevels levels. A blocked motion is almost always found among them, for a few checks,
-        // before the distance queries that certify a free one are paid for.
+        // on for this many levels. A blocked motion is almost always found among them, for a few checks, before
+        // the checks and distance queries that make sure of a free one are paid for.
         difference(p, q, probeDelta_.data());
-        for (unsigned int level = 1; level <= options_.probeLevels; ++level)
+        for (unsigned int level = 1; level <= levels; ++level)
         {
             const unsigned int parts = 1u << level;
             for (unsigned int k = 1; k < parts; k += 2)
@@ -279,11 +281,12 @@ namespace burstar
         return r && !r->stoppedEarly && r->clearance > options_.criticalDistance;
     }
 
-    std::size_t GuideTree::addNode(Tree &tree, const double *q, std::size_t parent, bool certified)
+    std::size_t GuideTree::addNode(Tree &tree, const double *q, std::size_t parent, bool certified, bool lazy)
     {
         tree.nodes.insert(tree.nodes.end(), q, q + n_);
         tree.parent.push_back(parent);
         tree.certified.push_back(certified ? 1 : 0);
+        tree.lazy.push_back(lazy ? 1 : 0);
         tree.reportOf.push_back(kNone);
         const std::size_t id = tree.size() - 1;
         tree.nearest.add(id);
@@ -310,22 +313,18 @@ namespace burstar
             added = addNode(tree, step_.data(), near, false);
             return reaches ? Extend::Reached : Extend::Advanced;
         }
-        // The step leaves a node too near the world for spines, but its far end may lie in the open. Most steps
-        // are blocked, and found so by the end state or the coarse states; a free one is certified from its far
-        // end by spines as far as they reach, and only the rest is checked state by state. The far end's query
-        // becomes the new node's report, which its own growth would ask for anyway.
-        if (!stateValid(step_.data()) || !coarselyFree(tree.node(near), step_.data()))
+        // Where burs are grown, a step is taken on its end state and its coarse states (bisection levels down to
+        // lazySpacing of the motion validator's steps apart), which find almost every blocked step, and checked in
+        // full only if it is still on the path when the shortcuts are done: most steps are not on the trees'
+        // path, and most of those that are get cut by a shortcut. One found blocked then is cut from its tree,
+        // with what grew from it (cutSubtree), and the trees grow on.
+        unsigned int levels = options_.probeLevels;
+        while (levels < 30 && std::ldexp(std::min(d, range_), -int(levels)) > options_.lazySpacing * minimumStep_)
+            ++levels;
+        if (!stateValid(step_.data()) || !coarselyFree(tree.node(near), step_.data(), levels))
             return Extend::Trapped;
-        if (tree.reportsUsed == tree.reports.size())
-            tree.reports.emplace_back();
-        ClearanceReport &endReport = tree.reports[tree.reportsUsed];
-        query(step_.data(), endReport);
-        const std::size_t walked = statistics_.walkedSpines;
-        if (!segmentFree(tree.node(near), nullptr, false, step_.data(), &endReport, true))
-            return Extend::Trapped;
-        statistics_.walkedSteps += statistics_.walkedSpines != walked;
-        added = addNode(tree, step_.data(), near, false);
-        tree.reportOf[added] = tree.reportsUsed++;
+        ++statistics_.lazySteps;
+        added = addNode(tree, step_.data(), near, false, true);
         return reaches ? Extend::Reached : Extend::Advanced;
     }
 
@@ -416,6 +415,7 @@ namespace burstar
         std::vector<std::vector<double>> path;
         certifiedEdges_.clear();
         pathReports_.clear();
+        lazyEdges_.clear();
         const auto reportOf = [](const Tree &tree, std::size_t node) -> const ClearanceReport *
         { return tree.reportOf[node] == kNone ? nullptr : &tree.reports[tree.reportOf[node]]; };
         for (std::size_t i = a; i != kNone; i = fromStart.parent[i])
@@ -423,17 +423,22 @@ namespace burstar
             path.emplace_back(fromStart.node(i), fromStart.node(i) + n_);
             pathReports_.push_back(reportOf(fromStart, i));
             if (fromStart.parent[i] != kNone)
+            {
                 certifiedEdges_.push_back(fromStart.certified[i]);
+                lazyEdges_.push_back(fromStart.lazy[i] ? LazyEdge{true, i} : LazyEdge{});
+            }
         }
         std::reverse(path.begin(), path.end());
         std::reverse(pathReports_.begin(), pathReports_.end());
         std::reverse(certifiedEdges_.begin(), certifiedEdges_.end());
+        std::reverse(lazyEdges_.begin(), lazyEdges_.end());
         for (std::size_t i = b; fromGoal.parent[i] != kNone; i = fromGoal.parent[i])
         {
             const std::size_t next = fromGoal.parent[i];
             path.emplace_back(fromGoal.node(next), fromGoal.node(next) + n_);
             pathReports_.push_back(reportOf(fromGoal, next));
             certifiedEdges_.push_back(fromGoal.certified[i]);
+            lazyEdges_.push_back(fromGoal.lazy[i] ? LazyEdge{false, i} : LazyEdge{});
         }
         return path;
     }
@@ -464,27 +469,42 @@ namespace burstar
         {
             path = {start, goal};
             certifiedEdges_ = {0};
+            lazyEdges_.assign(1, LazyEdge{});
             pathReports_.assign(2, nullptr);
         }
 
         Tree *grown = fromStart, *other = fromGoal;
-        for (std::size_t iteration = 0; path.empty() && iteration < options_.maxIterations && !stop(); ++iteration)
+        std::size_t iteration = 0;
+        for (;;)
         {
-            ++statistics_.iterations;
-            sampleState(sample_.data());
-            std::size_t added = 0;
-            if (grow(*grown, sample_.data(), added) != Extend::Trapped)
+            for (; path.empty() && iteration < options_.maxIterations && !stop(); ++iteration)
             {
-                const std::vector<double> reachedState(grown->node(added), grown->node(added) + n_);
-                std::size_t joined = 0;
-                if (connect(*other, reachedState.data(), joined, stop) == Extend::Reached)
-                    path = grown == fromStart ? join(*fromStart, added, *fromGoal, joined)
-                                              : join(*fromStart, joined, *fromGoal, added);
+                ++statistics_.iterations;
+                sampleState(sample_.data());
+                std::size_t added = 0;
+                if (grow(*grown, sample_.data(), added) != Extend::Trapped)
+                {
+                    const std::vector<double> reachedState(grown->node(added), grown->node(added) + n_);
+                    std::size_t joined = 0;
+                    if (connect(*other, reachedState.data(), joined, stop) == Extend::Reached)
+                        path = grown == fromStart ? join(*fromStart, added, *fromGoal, joined)
+                                                  : join(*fromStart, joined, *fromGoal, added);
+                }
+                std::swap(grown, other);
             }
-            std::swap(grown, other);
+            rawPath_ = path;
+            if (path.empty())
+                break;
+            const std::size_t blockedEdge = shortcut(path, stop);
+            if (blockedEdge == kNone)
+                break;
+            // A lazily taken step of the trees' path is blocked: it goes, with everything grown from it, and the
+            // trees grow on.
+            ++statistics_.stepsUndone;
+            const LazyEdge &edge = lazyEdges_[blockedEdge];
+            cutSubtree(edge.inStartTree ? *fromStart : *fromGoal, edge.child);
+            path.clear();
         }
-        rawPath_ = path;
-        shortcut(path, stop);
         return path;
     }
 
@@ -527,12 +547,25 @@ namespace burstar
         return run;
     }
 
-    void GuideTree::shortcut(std::vector<std::vector<double>> &path, const std::function<bool()> &stop)
+    void GuideTree::cutSubtree(Tree &tree, std::size_t root)
+    {
+        // A node comes after its parent: one pass in order finds every descendant.
+        std::vector<char> cut(tree.size(), 0);
+        cut[root] = 1;
+        for (std::size_t i = root; i < tree.size(); ++i)
+        {
+            if (i != root && (tree.parent[i] == kNone || !cut[tree.parent[i]]))
+                continue;
+            cut[i] = 1;
+            tree.nearest.remove(i);
+        }
+    }
+
+    std::size_t GuideTree::shortcut(std::vector<std::vector<double>> &path, const std::function<bool()> &stop)
     {
         // The waypoints' reports: the trees' where they queried the node, else queried on first use.
         pathReports_.resize(path.size(), nullptr);
-        if (options_.shortcutAttempts == 0 || path.size() < 3)
-            return;
+        const bool shorten = options_.shortcutAttempts > 0 && path.size() > 2;
         std::deque<ClearanceReport> queried;
         const auto reportAt = [&](std::size_t i) -> const ClearanceReport &
         {
@@ -564,9 +597,13 @@ namespace burstar
             std::vector<const ClearanceReport *> reports;
             std::vector<std::size_t> run, unchecked;  ///< per replaced edge
         };
-        constexpr std::size_t kChecked = kNone;
+        // Per edge: kChecked, kLazyStep (a step of the trees taken on its coarse states) or its Replaced.
+        constexpr std::size_t kChecked = kNone, kLazyStep = kNone - 1;
         std::vector<Replaced> replaced;
-        std::vector<std::size_t> unchecked(path.size() - 1, kChecked);  ///< per edge: kChecked or its Replaced
+        std::vector<std::size_t> unchecked(path.size() - 1, kChecked);
+        for (std::size_t e = 0; e < unchecked.size() && e < lazyEdges_.size(); ++e)
+            if (lazyEdges_[e].lazy())
+                unchecked[e] = kLazyStep;
         const auto take = [&](std::size_t i, std::size_t j, std::size_t edgeRun, std::size_t edgeUnchecked)
         {
             const auto first = std::ptrdiff_t(i) + 1, last = std::ptrdiff_t(j);
@@ -590,7 +627,7 @@ namespace burstar
         };
         // stop is polled between attempts: the motion checks of long segments add up to tens of milliseconds,
         // and a stop request must not wait for them.
-        for (unsigned int k = 0; k < options_.shortcutAttempts && path.size() > 2 && !stop(); ++k)
+        for (unsigned int k = 0; shorten && k < options_.shortcutAttempts && path.size() > 2 && !stop(); ++k)
         {
             std::uniform_int_distribution<std::size_t> pick(0, path.size() - 1);
             std::size_t i = pick(rng_), j = pick(rng_);
@@ -603,7 +640,7 @@ namespace burstar
                 ++statistics_.straightShortcuts;
                 take(i, j, run[i], kChecked);
             }
-            else if (coarselyFree(path[i].data(), path[j].data()))
+            else if (coarselyFree(path[i].data(), path[j].data(), options_.probeLevels))
             {
                 replaced.emplace_back();
                 take(i, j, nextRun++, replaced.size() - 1);
@@ -611,9 +648,10 @@ namespace burstar
             else
                 blocked.insert(pairOf(i, j));
         }
-        // The taken shortcuts still on the path, checked in full; a blocked one gives back what it replaced,
-        // whose own unchecked edges come next. After a stop request nothing more is checked: every unchecked
-        // edge gives back its edges, down to the unshortened path's.
+        // The taken shortcuts and steps still on the path, checked in full; a blocked shortcut gives back what it
+        // replaced, whose own unchecked edges come next. After a stop request no shortcut is checked: each gives
+        // back its edges, down to the trees' path, whose steps are checked all the same (a path found is not
+        // thrown away for a few motion checks).
         for (std::size_t e = 0; e + 1 < path.size();)
         {
             if (unchecked[e] == kChecked)
@@ -621,15 +659,25 @@ namespace burstar
                 ++e;
                 continue;
             }
-            const bool free = !stop() && (certificate_ ? segmentFree(path[e].data(), &reportAt(e), true,
-                                                                     path[e + 1].data(), &reportAt(e + 1), true)
-                                                       : motionValid(path[e].data(), path[e + 1].data()));
+            const bool step = unchecked[e] == kLazyStep;
+            const bool free = (step || !stop()) &&
+                              (certificate_ ? segmentFree(path[e].data(), &reportAt(e), true, path[e + 1].data(),
+                                                          &reportAt(e + 1), true)
+                                            : motionValid(path[e].data(), path[e + 1].data()));
+            if (free && step)
+            {
+                // Checked now: a later path through this node need not check it again.
+                const LazyEdge &edge = lazyEdges_[number[e]];
+                (edge.inStartTree ? *fromStart_ : *fromGoal_).lazy[edge.child] = 0;
+            }
             if (free)
             {
                 unchecked[e] = kChecked;
                 ++e;
                 continue;
             }
+            if (step)
+                return number[e];
             ++statistics_.shortcutsUndone;
             blocked.insert(pairOf(e, e + 1));
             Replaced &r = replaced[unchecked[e]];
@@ -643,8 +691,9 @@ namespace burstar
             unchecked[e] = r.unchecked.front();
             unchecked.insert(unchecked.begin() + at, r.unchecked.begin() + 1, r.unchecked.end());
         }
-        if (options_.cutCorners)
+        if (shorten && options_.cutCorners)
             cutCornersOf(path, stop);
+        return kNone;
     }
 
     void GuideTree::cutCornersOf(std::vector<std::vector<double>> &path, const std::function<bool()> &stop)
@@ -661,7 +710,7 @@ namespace burstar
                 advance(corner.data(), back.data(), t, p.data());
                 advance(corner.data(), ahead.data(), t, q.data());
                 // p becomes a waypoint: the motion validator assumes its first state valid, so p is checked.
-                cut = certificate_ ? coarselyFree(p.data(), q.data()) &&
+                cut = certificate_ ? coarselyFree(p.data(), q.data(), options_.probeLevels) &&
                                          segmentFree(p.data(), nullptr, true, q.data(), nullptr, true)
                                    : stateValid(p.data()) && motionValid(p.data(), q.data());
             }

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <random>
 #include <vector>
@@ -21,10 +22,10 @@ namespace burstar
     /// towards the random sample and towards random states around it, each as long as the query certifies
     /// (SpineCertificate), so no spine is edge-checked. The other tree connects by spines towards the new node,
     /// one distance query each. Nodes within d_crit of the world, and every node without a provider, grow by
-    /// RRT-Connect's steps; with a provider, a step that passes its coarse states is certified by spines from its
-    /// far end as far as they reach, and the rest is checked by the motion validator. Nearest neighbours come
-    /// from OMPL's GNAT. Every edge of the returned path is thus certified or checked; random shortcuts then
-    /// shorten it (their ends certified from the waypoints' reports where possible, the rest checked).
+    /// RRT-Connect's steps, checked by the motion validator; with a provider, lazily: taken on their coarse
+    /// states, and checked (certified by spines from both ends as far as they reach, the rest by the motion
+    /// validator) only if still on the path after its shortcuts, which are taken and checked the same way.
+    /// Nearest neighbours come from OMPL's GNAT. Every edge of the returned path is thus certified or checked.
     ///
     /// Deterministic for a given seed: every random draw comes from one generator in a fixed order, and the
     /// nearest-neighbour answers are exact.
@@ -55,6 +56,12 @@ namespace burstar
             /// bisection levels (2^probeLevels - 1 states) are checked: a blocked motion costs a few state checks
             /// instead of distance queries.
             unsigned int probeLevels{3};
+            /// Where burs are grown, a checked step is taken on its end state and its bisection states down to
+            /// this many motion-validator steps apart, and checked in full only if its path needs it. Sparser
+            /// coarse states check less per step but miss more thin obstacles, and each one missed on the trees'
+            /// path costs a round of shortcuts; 16, 8, 4 and 2 measured in that order of speed on the paper's
+            /// scenarios and the Panda (docs/results.md), 8 taken.
+            double lazySpacing{8.0};
         };
 
         struct Statistics
@@ -67,9 +74,10 @@ namespace burstar
             std::size_t spines{0};  ///< certified spines added as edges
             double spineLength{0.0};  ///< their total length (rad)
             std::size_t checkedSteps{0};
-            std::size_t walkedSteps{0};  ///< checked steps certified in part by spines from their far end
+            std::size_t lazySteps{0};    ///< steps taken on their end and coarse states, checked later if needed
+            std::size_t stepsUndone{0};  ///< lazily taken steps of the trees' path found blocked (and cut)
             std::size_t certifiedMotions{0};  ///< motions found free by spines alone, without a motion check
-            std::size_t walkedSpines{0};      ///< spines that certified a part of a motion (shortcuts, steps)
+            std::size_t walkedSpines{0};      ///< spines that certified a part of a motion
             std::size_t cornersCut{0};
             std::size_t straightShortcuts{0};  ///< shortcuts along spines in one straight line, taken unchecked
             std::size_t shortcutsUndone{0};    ///< shortcuts taken on their coarse states and found blocked
@@ -97,7 +105,8 @@ namespace burstar
 
         const Statistics &statistics() const { return statistics_; }
         /// The last path's edges before shortcuts: for each edge i -> i+1, whether a spine certified it (else it
-        /// was checked by the motion validator). For tests.
+        /// is a step: checked by the motion validator, or taken lazily and never checked if shortcuts cut it).
+        /// For tests.
         const std::vector<char> &certifiedEdges() const { return certifiedEdges_; }
         /// The path before shortcuts. For tests.
         const std::vector<std::vector<double>> &unshortenedPath() const { return rawPath_; }
@@ -122,12 +131,14 @@ namespace burstar
         bool segmentFree(const double *p, const ClearanceReport *fromP, bool walkP, const double *q,
                          const ClearanceReport *fromQ, bool walkQ);
         // Whether the coarse states of the motion p -> q (Options::probeLevels) are valid.
-        bool coarselyFree(const double *p, const double *q);
+        bool coarselyFree(const double *p, const double *q, unsigned int levels);
         // The report of tree node i, queried on first use; null when burs are off.
         const ClearanceReport *report(Tree &tree, std::size_t node);
         const ClearanceReport &query(const double *q, ClearanceReport &out);
         bool bursAt(const ClearanceReport *r) const;
-        std::size_t addNode(Tree &tree, const double *q, std::size_t parent, bool certified);
+        std::size_t addNode(Tree &tree, const double *q, std::size_t parent, bool certified, bool lazy = false);
+        // Takes node root and every node grown from it out of the tree's nearest-neighbour structure.
+        void cutSubtree(Tree &tree, std::size_t root);
 
         Extend checkedStep(Tree &tree, std::size_t near, const double *target, std::size_t &added);
         // Grows the tree towards target; added is the node the other tree should connect to.
@@ -141,7 +152,9 @@ namespace burstar
         Extend connect(Tree &tree, const double *target, std::size_t &reached, const std::function<bool()> &stop);
         std::vector<std::vector<double>> join(const Tree &fromStart, std::size_t a, const Tree &fromGoal,
                                               std::size_t b);
-        void shortcut(std::vector<std::vector<double>> &path, const std::function<bool()> &stop);
+        // Shortens the trees' path and checks what is left unchecked of it; returns kNone, or the edge of the
+        // trees' path (its number there) that is a lazily taken step found blocked, leaving path unusable.
+        std::size_t shortcut(std::vector<std::vector<double>> &path, const std::function<bool()> &stop);
         // Each corner between two edges replaced by the chord between their midpoints, where that is free.
         void cutCornersOf(std::vector<std::vector<double>> &path, const std::function<bool()> &stop);
         // Per edge of the path: its straight run, a label shared by consecutive spines that continue one another
@@ -170,6 +183,15 @@ namespace burstar
         ClearanceReport scratchReport_;
         std::vector<const ClearanceReport *> pathReports_;  ///< per waypoint of the path: its report, if queried
         std::vector<char> certifiedEdges_;
+        // Per edge of the trees' path: the tree node whose edge to its parent it is, if that step was taken
+        // lazily.
+        struct LazyEdge
+        {
+            bool inStartTree{false};
+            std::size_t child{std::numeric_limits<std::size_t>::max()};
+            bool lazy() const { return child != std::numeric_limits<std::size_t>::max(); }
+        };
+        std::vector<LazyEdge> lazyEdges_;
         std::vector<std::vector<double>> rawPath_;
         Statistics statistics_;
         std::unique_ptr<Tree> fromStart_, fromGoal_;
