@@ -94,6 +94,7 @@ namespace burstar::micro
             std::uint32_t seed = 1;
             std::size_t solved = 0;
             double nodes = 0, burs = 0, spines = 0, spineLength = 0, checkedSteps = 0, iterations = 0;
+            double stepsUndone = 0, shortcutsUndone = 0;
             for (auto _ : state)
             {
                 const ob::PlannerTerminationCondition stop = limit(5.0);
@@ -105,6 +106,8 @@ namespace burstar::micro
                 spines += s.spines;
                 spineLength += s.spineLength;
                 checkedSteps += s.checkedSteps;
+                stepsUndone += s.stepsUndone;
+                shortcutsUndone += s.shortcutsUndone;
                 iterations += s.iterations;
             }
             counters(state, p, checks, queries, solved);
@@ -114,6 +117,8 @@ namespace burstar::micro
             state.counters["spines"] = spines / n;
             state.counters["spine_length"] = spines > 0 ? spineLength / spines : 0.0;
             state.counters["checked_steps"] = checkedSteps / n;
+            state.counters["steps_undone"] = stepsUndone / n;
+            state.counters["shortcuts_undone"] = shortcutsUndone / n;
             state.counters["guide_iterations"] = iterations / n;
         }
 
