@@ -745,6 +745,22 @@ TEST_F(GuideTest, AFoundGuideIsAlwaysASolution)
         }
 }
 
+namespace
+{
+    // Whether the planner takes this value for the parameter (a rejected one throws or is refused).
+    bool acceptsParam(ob::Planner &planner, const std::string &name, const std::string &value)
+    {
+        try
+        {
+            return planner.params().setParam(name, value);
+        }
+        catch (const ompl::Exception &)
+        {
+            return false;
+        }
+    }
+}  // namespace
+
 TEST_F(GuideTest, GuideSpinesSetsTheSpinesPerBurOfThePlannersGuide)
 {
     // guide_spines reaches the planner's guide tree: its guide is the tree's with that many spines per bur.
@@ -773,18 +789,7 @@ TEST_F(GuideTest, GuideSpinesSetsTheSpinesPerBurOfThePlannersGuide)
     }
     auto planner = std::make_shared<burstar::BurARAstar>(si);
     for (const char *bad : {"0", "65", "two", "-1"})
-    {
-        bool accepted = true;
-        try
-        {
-            accepted = planner->params().setParam("guide_spines", bad);
-        }
-        catch (const ompl::Exception &)
-        {
-            accepted = false;
-        }
-        EXPECT_FALSE(accepted) << bad;
-    }
+        EXPECT_FALSE(acceptsParam(*planner, "guide_spines", bad)) << bad;
     EXPECT_EQ(planner->getGuideSpines(), 2u);
 }
 
@@ -822,18 +827,7 @@ TEST_F(GuideTest, GuideShortcutsSetsTheShortcutAttemptsOfThePlannersGuide)
     }
     auto planner = std::make_shared<burstar::BurARAstar>(si);
     for (const char *bad : {"100001", "many", "-1"})
-    {
-        bool accepted = true;
-        try
-        {
-            accepted = planner->params().setParam("guide_shortcuts", bad);
-        }
-        catch (const ompl::Exception &)
-        {
-            accepted = false;
-        }
-        EXPECT_FALSE(accepted) << bad;
-    }
+        EXPECT_FALSE(acceptsParam(*planner, "guide_shortcuts", bad)) << bad;
     EXPECT_EQ(planner->getGuideShortcuts(), 100u);
 }
 
