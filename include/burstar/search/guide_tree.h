@@ -52,9 +52,9 @@ namespace burstar
             /// query) per end, and none once a spine was shorter than walkMinimum (rad).
             unsigned int walkSpines{4};
             double walkMinimum{0.035};
-            /// Before a motion is certified by spines, the motion validator's states of its first probeLevels
-            /// bisection levels (2^probeLevels - 1 states) are checked: a blocked motion costs a few state checks
-            /// instead of distance queries.
+            /// A shortcut is taken, and a corner cut tried, only if the motion validator's states of its first
+            /// probeLevels bisection levels (2^probeLevels - 1 states) are free: a blocked one costs a few state
+            /// checks, not the distance queries and checks that make sure of a free one.
             unsigned int probeLevels{3};
             /// Where burs are grown, a checked step is taken on its end state and its bisection states down to
             /// this many motion-validator steps apart, and checked in full only if its path needs it. Sparser
