@@ -216,7 +216,6 @@ namespace burstar
             for (std::size_t j = 0; j < n_; ++j)
                 walkStep_[j] = (side == 0 ? span : -span) * walkDelta_[j];
             const double t = certificate_->reach(*front[side], walkStep_.data());
-            statistics_.walkedSpines += t > 0.0;
             if (t >= 1.0)
             {
                 ++statistics_.certifiedMotions;
@@ -306,25 +305,28 @@ namespace burstar
             advance(tree.node(near), delta_.data(), range_ / d, step_.data());
         }
         ++statistics_.checkedSteps;
-        if (!certificate_)
+        // Where burs are grown, a step is taken lazily: on its end state and its coarse states (bisection levels
+        // down to lazySpacing of the motion validator's steps apart), which find almost every blocked step, and
+        // checked in full only if it is still on the path when the shortcuts are done: most steps are not on the
+        // trees' path, and most of those that are get cut by a shortcut. One found blocked then is cut from its
+        // tree, with what grew from it (cutSubtree), and the trees grow on.
+        const bool lazy = certificate_ != nullptr;
+        if (!lazy)
         {
             if (!motionValid(tree.node(near), step_.data()))
                 return Extend::Trapped;
-            added = addNode(tree, step_.data(), near, false);
-            return reaches ? Extend::Reached : Extend::Advanced;
         }
-        // Where burs are grown, a step is taken on its end state and its coarse states (bisection levels down to
-        // lazySpacing of the motion validator's steps apart), which find almost every blocked step, and checked in
-        // full only if it is still on the path when the shortcuts are done: most steps are not on the trees'
-        // path, and most of those that are get cut by a shortcut. One found blocked then is cut from its tree,
-        // with what grew from it (cutSubtree), and the trees grow on.
-        unsigned int levels = options_.probeLevels;
-        while (levels < 30 && std::ldexp(std::min(d, range_), -int(levels)) > options_.lazySpacing * minimumStep_)
-            ++levels;
-        if (!stateValid(step_.data()) || !coarselyFree(tree.node(near), step_.data(), levels))
-            return Extend::Trapped;
-        ++statistics_.lazySteps;
-        added = addNode(tree, step_.data(), near, false, true);
+        else
+        {
+            unsigned int levels = options_.probeLevels;
+            while (levels < 30 &&
+                   std::ldexp(std::min(d, range_), -int(levels)) > options_.lazySpacing * minimumStep_)
+                ++levels;
+            if (!stateValid(step_.data()) || !coarselyFree(tree.node(near), step_.data(), levels))
+                return Extend::Trapped;
+            ++statistics_.lazySteps;
+        }
+        added = addNode(tree, step_.data(), near, false, lazy);
         return reaches ? Extend::Reached : Extend::Advanced;
     }
 
@@ -664,14 +666,14 @@ namespace burstar
                               (certificate_ ? segmentFree(path[e].data(), &reportAt(e), true, path[e + 1].data(),
                                                           &reportAt(e + 1), true)
                                             : motionValid(path[e].data(), path[e + 1].data()));
-            if (free && step)
-            {
-                // Checked now: a later path through this node need not check it again.
-                const LazyEdge &edge = lazyEdges_[number[e]];
-                (edge.inStartTree ? *fromStart_ : *fromGoal_).lazy[edge.child] = 0;
-            }
             if (free)
             {
+                if (step)
+                {
+                    // Checked now: a later path through this node need not check it again.
+                    const LazyEdge &edge = lazyEdges_[number[e]];
+                    (edge.inStartTree ? *fromStart_ : *fromGoal_).lazy[edge.child] = 0;
+                }
                 unchecked[e] = kChecked;
                 ++e;
                 continue;

@@ -77,7 +77,6 @@ namespace burstar
             std::size_t lazySteps{0};    ///< steps taken on their end and coarse states, checked later if needed
             std::size_t stepsUndone{0};  ///< lazily taken steps of the trees' path found blocked (and cut)
             std::size_t certifiedMotions{0};  ///< motions found free by spines alone, without a motion check
-            std::size_t walkedSpines{0};      ///< spines that certified a part of a motion
             std::size_t cornersCut{0};
             std::size_t straightShortcuts{0};  ///< shortcuts along spines in one straight line, taken unchecked
             std::size_t shortcutsUndone{0};    ///< shortcuts taken on their coarse states and found blocked
@@ -130,7 +129,7 @@ namespace burstar
         // from), the rest checked.
         bool segmentFree(const double *p, const ClearanceReport *fromP, bool walkP, const double *q,
                          const ClearanceReport *fromQ, bool walkQ);
-        // Whether the coarse states of the motion p -> q (Options::probeLevels) are valid.
+        // Whether the motion validator's states of the first `levels` bisection levels of p -> q are valid.
         bool coarselyFree(const double *p, const double *q, unsigned int levels);
         // The report of tree node i, queried on first use; null when burs are off.
         const ClearanceReport *report(Tree &tree, std::size_t node);
