@@ -26,7 +26,9 @@ namespace burstar
             std::vector<double> values;              ///< the moving joint's value at each state of order
         };
 
-        MotionScratch &motionScratch()
+        // Not inlined: inlined, every use of the scratch in its caller computed the thread's storage address
+        // again (a call of __tls_get_addr in a shared library), several times per lattice edge.
+        __attribute__((noinline)) MotionScratch &motionScratch()
         {
             static thread_local MotionScratch scratch;
             return scratch;
@@ -181,22 +183,22 @@ namespace burstar
         const auto &bounds = space_->as<ob::RealVectorStateSpace>()->getBounds();
         const double low = bounds.low[joint], high = bounds.high[joint];
         constexpr double epsilon = std::numeric_limits<double>::epsilon();
-        std::vector<double> &values = scratch.values;
-        values.resize(order.size() + 1);
+        // Plain pointers from here on: the scratch is thread-local, and through it every access to the vector
+        // would look the thread's storage up again.
+        const std::size_t count = order.size() + 1;
+        scratch.values.resize(count);
+        double *values = scratch.values.data();
         values[0] = to[joint];
-        std::size_t outOfBounds = values.size();
         const double start = from[joint], span = to[joint] - from[joint];
-        for (std::size_t k = 0; k < order.size(); ++k)
-        {
-            const double value = start + span * fractions[k];
-            values[k + 1] = value;
-            if (outOfBounds == values.size() && (value - epsilon > high || value + epsilon < low))
-                outOfBounds = k + 1;
-        }
-        const std::size_t firstInvalid = checker->firstInvalidAlongJoint(from, joint, values.data(), outOfBounds);
+        for (std::size_t k = 1; k < count; ++k)
+            values[k] = start + span * fractions[k - 1];
+        std::size_t outOfBounds = 1;
+        while (outOfBounds < count && !(values[outOfBounds] - epsilon > high || values[outOfBounds] + epsilon < low))
+            ++outOfBounds;
+        const std::size_t firstInvalid = checker->firstInvalidAlongJoint(from, joint, values, outOfBounds);
         if (firstInvalid < outOfBounds)
             return false;
-        if (outOfBounds < values.size())
+        if (outOfBounds < count)
         {
             // Let the checker see (and count) the state that leaves the bounds, as it would have.
             ob::State *test = threadState();
