@@ -404,8 +404,51 @@ TEST_F(GuideTest, GuidesOnThePapersArmsAreCollisionFreeAndRepeat)
                 EXPECT_EQ(tree.solve(problem.start, problem.goal, [] { return false; }), path);
                 EXPECT_EQ(tree.statistics().distanceQueries, queries);
                 expectValidGuide(tree, path, problem);
+                // Trimmed to a few reports or to none (what a planner's clear() does), likewise.
+                for (std::size_t kept : {std::size_t(3), std::size_t(0)})
+                {
+                    tree.trim(kept);
+                    tree.reset(seed, {});
+                    EXPECT_EQ(tree.solve(problem.start, problem.goal, [] { return false; }), path) << kept;
+                    EXPECT_EQ(tree.statistics().distanceQueries, queries) << kept;
+                }
             }
     EXPECT_GT(lazySteps, 0u) << "no step was taken lazily: that went untested";
+}
+
+TEST_F(GuideTest, AClearedPlannersGuideIsAFreshPlannersGuide)
+{
+    // clear() keeps the guide tree's memory for the next solve; what it grows must not depend on that memory.
+    auto problem = burstar_test::loadPlanar(7, 3);
+    const auto si = problem.setup->getSpaceInformation();
+    const auto solveWith = [&](const ob::PlannerPtr &planner, const std::vector<double> &from,
+                               const std::vector<double> &to)
+    {
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+        ob::ScopedState<> start(si), goal(si);
+        problem.checker->jointMap().fromVector(from.data(), start.get());
+        problem.checker->jointMap().fromVector(to.data(), goal.get());
+        pdef->setStartAndGoalStates(start, goal);
+        planner->setProblemDefinition(pdef);
+        planner->setup();
+        EXPECT_EQ(planner->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+        return pdef->getSolutionPath()->as<og::PathGeometric>()->length();
+    };
+    auto fresh = std::make_shared<burstar::BurARAstar>(si);
+    fresh->setRepairTime(0.0);
+    ASSERT_TRUE(fresh->params().setParam("seed", "4"));
+    const double length = solveWith(fresh, problem.start, problem.goal);
+
+    auto reused = std::make_shared<burstar::BurARAstar>(si);
+    reused->setRepairTime(0.0);
+    ASSERT_TRUE(reused->params().setParam("seed", "9"));
+    solveWith(reused, problem.goal, problem.start);
+    reused->clear();
+    ASSERT_TRUE(reused->params().setParam("seed", "4"));
+    EXPECT_EQ(solveWith(reused, problem.start, problem.goal), length);
+    EXPECT_EQ(reused->guideStatistics().nodes, fresh->guideStatistics().nodes);
+    EXPECT_EQ(reused->guideStatistics().distanceQueries, fresh->guideStatistics().distanceQueries);
+    EXPECT_EQ(reused->guideStatistics().iterations, fresh->guideStatistics().iterations);
 }
 
 TEST_F(GuideTest, GuidesOnThePandaAreFreeOfWorldAndSelfContact)

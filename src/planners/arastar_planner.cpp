@@ -24,6 +24,8 @@ namespace burstar
         constexpr double kDegree = boost::math::constants::pi<double>() / 180.0;
         // docs/results.md ("Lazy edges") measures both.
         constexpr bool kLazyEdgesByDefault = true;
+        // Distance reports of the guide kept through clear() per tree (about a kilobyte each).
+        constexpr std::size_t kGuideReportsKept = 4096;
 
         std::string toString(double value)
         {
@@ -254,7 +256,10 @@ namespace burstar
     {
         Planner::clear();
         forgetSearch();
-        guideTree_.reset();
+        // The guide's memory stays for the next solve, up to a few megabytes of it: made anew, a 2-DoF guide's
+        // trees and reports cost a tenth of its solve in allocation.
+        if (guideTree_)
+            guideTree_->trim(kGuideReportsKept);
     }
 
     void ARAStarPlanner::forgetSearch()
@@ -604,14 +609,14 @@ namespace burstar
         if (memoryLimitHit_)
             OMPL_WARN("%s: memory limit: stopped at max_states = %lu lattice states", getName().c_str(), maxStates_);
         updateProgress();
+        // printf's %g, not toString: the arguments are made even when the log level drops the line, and a string
+        // stream's number costs thousands of instructions and cache lines a short solve needs.
         if (search_)
-            OMPL_INFORM("%s: %lu expansions, %lu states, epsilon %g, cost %s%s", getName().c_str(),
+            OMPL_INFORM("%s: %lu expansions, %lu states, epsilon %g, cost %g%s", getName().c_str(),
                         (unsigned long)search_->expansions(), (unsigned long)graph_->stateCount(),
-                        search_->epsilon(), toString(bestCost_.load()).c_str(),
-                        latticeOptimal() ? " (optimal in the lattice)" : "");
+                        search_->epsilon(), bestCost_.load(), latticeOptimal() ? " (optimal in the lattice)" : "");
         else
-            OMPL_INFORM("%s: the guide path, cost %s (no search run)", getName().c_str(),
-                        toString(bestCost_.load()).c_str());
+            OMPL_INFORM("%s: the guide path, cost %g (no search run)", getName().c_str(), bestCost_.load());
         if (!bestPath_)
             return ob::PlannerStatus::TIMEOUT;
         publishBest();

@@ -107,6 +107,16 @@ namespace burstar
         }
     }
 
+    void GuideTree::trim(std::size_t reports)
+    {
+        for (Tree *tree : {fromStart_.get(), fromGoal_.get()})
+        {
+            tree->clear();
+            if (tree->reports.size() > reports)
+                tree->reports.resize(reports);
+        }
+    }
+
     GuideTree::~GuideTree()
     {
         si_->freeState(a_);

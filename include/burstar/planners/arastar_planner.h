@@ -322,7 +322,8 @@ namespace burstar
         double searchSolutionTime_{-1.0};  ///< < 0 until the search itself finds a path
         std::uint64_t searchSolutionExpansions_{0};
         std::vector<std::vector<double>> guide_;  ///< the last guide path (empty: none)
-        /// The guide's planner, kept until clear() with the trees it grew: freeing them is not a solve's work.
+        /// The guide's planner, kept with the trees it grew until clear() (which frees most of their memory and
+        /// keeps the rest for the next solve): freeing them is not a solve's work.
         std::unique_ptr<GuideTree> guideTree_;
         GuideTree::Statistics guideStatistics_;
         ompl::base::PathPtr bestPath_;  ///< the best path of this query by the objective, null before one

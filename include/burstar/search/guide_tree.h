@@ -91,6 +91,9 @@ namespace burstar
         /// As if made anew with this seed and these options for the same space information and map (whose
         /// validity checker is looked up again), but keeping the memory of the trees grown so far.
         void reset(std::uint32_t seed, const Options &options);
+        /// Forgets the trees grown so far and keeps the memory of at most `reports` distance reports per tree
+        /// (about a kilobyte each) for the next solve.
+        void trim(std::size_t reports);
         /// Whether it was made for this space information and map (reset() serves them, else make a new one).
         bool serves(const ompl::base::SpaceInformationPtr &si, const JointVectorMap &map) const
         {
