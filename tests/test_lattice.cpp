@@ -157,6 +157,31 @@ namespace
 
     INSTANTIATE_TEST_SUITE_P(PackedAndHashed, WalkTest, ::testing::Values(3, 7, 12, 14, 20));
 
+    TEST(Lattice, MovesAfterAResetReachTheNewGridsValues)
+    {
+        // neighbour() keeps the values of the state it moved from last; after a reset the same id is another
+        // state, anchored elsewhere.
+        for (std::size_t dimension : {3u, 14u})
+        {
+            Grid grid = makeGrid(dimension, 0.1);
+            JointLattice lattice;
+            lattice.reset(grid.joints, grid.anchor.data(), grid.resolution);
+            ASSERT_NE(lattice.neighbour(0, 0, 1), kNoState);
+            for (double &a : grid.anchor)
+                a += 0.03;
+            lattice.reset(grid.joints, grid.anchor.data(), grid.resolution);
+            const StateId next = lattice.neighbour(0, 1, -1);
+            ASSERT_NE(next, kNoState);
+            for (std::size_t j = 0; j < dimension; ++j)
+            {
+                double value = grid.anchor[j] - (j == 1 ? lattice.spacing(j) : 0.0);
+                if (grid.joints.wraps[j])
+                    value = std::remainder(value, 2.0 * M_PI);
+                EXPECT_EQ(lattice.target()[j], value) << "dimension " << dimension << ", joint " << j;
+            }
+        }
+    }
+
     TEST(Lattice, WrappingJointClosesItsTurn)
     {
         JointLattice::Joints joints{{-M_PI}, {M_PI}, {1}, {}};

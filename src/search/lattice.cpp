@@ -74,6 +74,8 @@ namespace burstar
         migrated_ = 0;
         scratchCell_.assign(dimension_, 0);
         target_.assign(anchor, anchor + dimension_);
+        fromValues_.assign(dimension_, 0.0);
+        targetFrom_ = kNoState;
         bool created = false;
         packed_ = identity_ == Identity::AnchoredGrid && packCells();
         if (identity_ == Identity::AnchoredGrid)
@@ -325,6 +327,12 @@ namespace burstar
         return id;
     }
 
+    inline double JointLattice::valueOfCell(std::size_t joint, std::int32_t cell) const
+    {
+        const double value = anchor_[joint] + cell * spacing_[joint];
+        return joints_.wraps[joint] ? std::remainder(value, kTwoPi) : value;
+    }
+
     StateId JointLattice::neighbour(StateId from, std::size_t joint, std::int32_t steps, bool *created)
     {
         if (identity_ == Identity::FirstState)
@@ -336,7 +344,19 @@ namespace burstar
         Key key{};
         if (!movedKey(from, joint, steps, scratchCell_.data(), &key))
             return kNoState;
-        valuesOfKey(key, target_.data());
+        // The target differs from `from` in one joint's cell: the others' values are from's, made by the same
+        // arithmetic from the same cells. A successor generator moves from one state many times over.
+        if (targetFrom_ != from)
+        {
+            values(from, fromValues_.data());
+            if (onGrid_[from])
+                targetFrom_ = from;
+        }
+        std::copy(fromValues_.begin(), fromValues_.end(), target_.begin());
+        const std::int32_t cell =
+            packed_ ? std::int32_t(std::int64_t(key.word >> wordShift_[joint] & wordMask_[joint]) + minCell_[joint]) :
+                      scratchCell_[joint];
+        target_[joint] = valueOfCell(joint, cell);
         bool isNew = false;
         const StateId id = findOrInsert(key, &isNew);
         if (created)
@@ -347,25 +367,13 @@ namespace burstar
     void JointLattice::valuesOfCell(const std::int32_t *cell, double *out) const
     {
         for (std::size_t j = 0; j < dimension_; ++j)
-        {
-            double value = anchor_[j] + cell[j] * spacing_[j];
-            if (joints_.wraps[j])
-                value = std::remainder(value, kTwoPi);
-            out[j] = value;
-        }
+            out[j] = valueOfCell(j, cell[j]);
     }
 
-    // The same arithmetic as valuesOfCell, so that both give the same values bit for bit.
     void JointLattice::valuesOfWord(std::uint64_t word, double *out) const
     {
         for (std::size_t j = 0; j < dimension_; ++j)
-        {
-            const auto cell = std::int32_t(std::int64_t(word >> wordShift_[j] & wordMask_[j]) + minCell_[j]);
-            double value = anchor_[j] + cell * spacing_[j];
-            if (joints_.wraps[j])
-                value = std::remainder(value, kTwoPi);
-            out[j] = value;
-        }
+            out[j] = valueOfCell(j, std::int32_t(std::int64_t(word >> wordShift_[j] & wordMask_[j]) + minCell_[j]));
     }
 
     void JointLattice::valuesOfKey(const Key &key, double *out) const

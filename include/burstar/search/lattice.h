@@ -188,7 +188,8 @@ namespace burstar
         bool movedKey(StateId from, std::size_t joint, std::int32_t steps, std::int32_t *cell, Key *key) const;
         bool movedCell(StateId from, std::size_t joint, std::int32_t steps, std::int32_t *out) const;
         bool movedWord(std::uint64_t word, std::size_t joint, std::int32_t steps, std::uint64_t *out) const;
-        // Anchored grid: the joint values of a cell.
+        // Anchored grid: the joint values of a cell, every one made by valueOfCell so that all agree bit for bit.
+        double valueOfCell(std::size_t joint, std::int32_t cell) const;
         void valuesOfCell(const std::int32_t *cell, double *out) const;
         void valuesOfWord(std::uint64_t word, double *out) const;
         void valuesOfKey(const Key &key, double *out) const;
@@ -229,5 +230,7 @@ namespace burstar
         std::size_t migrated_{0};  ///< slots of oldTable_ below this have moved to table_
         std::vector<std::int32_t> scratchCell_;
         std::vector<double> target_;
+        std::vector<double> fromValues_;  ///< the values of targetFrom_, the grid state neighbour() last moved from
+        StateId targetFrom_{kNoState};
     };
 }  // namespace burstar
