@@ -24,8 +24,8 @@ namespace burstar
         constexpr double kDegree = boost::math::constants::pi<double>() / 180.0;
         // docs/results.md ("Lazy edges") measures both.
         constexpr bool kLazyEdgesByDefault = true;
-        // Distance reports of the guide kept through clear() per tree (about a kilobyte each).
-        constexpr std::size_t kGuideReportsKept = 4096;
+        // Distance reports of the guide kept through clear() per tree (one to two kilobytes each for a 7-DoF arm).
+        constexpr std::size_t kGuideReportsKept = 1024;
 
         std::string toString(double value)
         {

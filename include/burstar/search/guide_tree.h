@@ -92,7 +92,7 @@ namespace burstar
         /// validity checker is looked up again), but keeping the memory of the trees grown so far.
         void reset(std::uint32_t seed, const Options &options);
         /// Forgets the trees grown so far and keeps the memory of at most `reports` distance reports per tree
-        /// (about a kilobyte each) for the next solve.
+        /// (one to two kilobytes each for a 7-DoF arm) for the next solve.
         void trim(std::size_t reports);
         /// Whether it was made for this space information and map (reset() serves them, else make a new one).
         bool serves(const ompl::base::SpaceInformationPtr &si, const JointVectorMap &map) const
