@@ -377,7 +377,7 @@ namespace
 
 TEST_F(GuideTest, GuidesOnThePapersArmsAreCollisionFreeAndRepeat)
 {
-    std::size_t lazySteps = 0;
+    std::size_t lazySteps = 0, middleSpines = 0;
     for (int dof : {2, 7})
         for (int scene = 1; scene <= 3; ++scene)
             for (std::uint32_t seed : {1u, 2u})
@@ -392,6 +392,7 @@ TEST_F(GuideTest, GuidesOnThePapersArmsAreCollisionFreeAndRepeat)
                 EXPECT_TRUE(tree.statistics().burs);
                 expectValidGuide(tree, path, problem);
                 lazySteps += tree.statistics().lazySteps;
+                middleSpines += tree.statistics().middleSpines;
                 burstar::GuideTree again(si, problem.checker->jointMap(), seed, {});
                 EXPECT_EQ(again.solve(problem.start, problem.goal, [] { return false; }), path);
                 EXPECT_EQ(again.statistics().distanceQueries, tree.statistics().distanceQueries);
@@ -414,6 +415,7 @@ TEST_F(GuideTest, GuidesOnThePapersArmsAreCollisionFreeAndRepeat)
                 }
             }
     EXPECT_GT(lazySteps, 0u) << "no step was taken lazily: that went untested";
+    EXPECT_GT(middleSpines, 0u) << "no motion was certified from its middle: that went untested";
 }
 
 TEST_F(GuideTest, AClearedPlannersGuideIsAFreshPlannersGuide)

@@ -236,9 +236,53 @@ namespace burstar
             if (t * span * length < options_.walkMinimum)
                 open[side] = false;
         }
-        advance(p, walkDelta_.data(), low, walkState_.data());
-        advance(p, walkDelta_.data(), high, walkStep_.data());
-        return motionValid(walkState_.data(), walkStep_.data());
+        // What the walks left, [low, high]: a query at its middle certifies as far as its spines reach either
+        // way, and the pieces beyond are left in turn, while a piece is long and its spines are. The walks stop
+        // where an end is near the world; the middle of a long motion seldom is.
+        pieces_.assign(1, {low, high});
+        unsigned int middles = 0;
+        bool checked = false;
+        while (!pieces_.empty())
+        {
+            const auto [a, b] = pieces_.back();
+            pieces_.pop_back();
+            if (middles < options_.middleSpines && (b - a) * length >= 2.0 * options_.walkMinimum)
+            {
+                ++middles;
+                const double m = 0.5 * (a + b);
+                advance(p, walkDelta_.data(), m, walkState_.data());
+                const ClearanceReport &middle = query(walkState_.data(), walkReport_[0]);
+                if (!(middle.clearance > 0.0))
+                    return false;
+                if (bursAt(&middle))
+                {
+                    const double half = 0.5 * (b - a);
+                    for (std::size_t j = 0; j < n_; ++j)
+                        walkStep_[j] = half * walkDelta_[j];
+                    const double ahead = std::min(certificate_->reach(middle, walkStep_.data()), 1.0);
+                    for (std::size_t j = 0; j < n_; ++j)
+                        walkStep_[j] = -walkStep_[j];
+                    const double behind = std::min(certificate_->reach(middle, walkStep_.data()), 1.0);
+                    if (std::max(ahead, behind) * half * length >= options_.walkMinimum)
+                    {
+                        ++statistics_.middleSpines;
+                        if (behind < 1.0)
+                            pieces_.push_back({a, m - behind * half});
+                        if (ahead < 1.0)
+                            pieces_.push_back({m + ahead * half, b});
+                        continue;
+                    }
+                }
+            }
+            advance(p, walkDelta_.data(), a, walkState_.data());
+            advance(p, walkDelta_.data(), b, walkStep_.data());
+            if (!motionValid(walkState_.data(), walkStep_.data()))
+                return false;
+            checked = true;
+        }
+        if (!checked)
+            ++statistics_.certifiedMotions;
+        return true;
     }
 
     bool GuideTree::coarselyFree(const double *p, const double *q, unsigned int levels)

@@ -52,6 +52,9 @@ namespace burstar
             /// query) per end, and none once a spine was shorter than walkMinimum (rad).
             unsigned int walkSpines{4};
             double walkMinimum{0.035};
+            /// What the walks from the ends leave of a motion: at most this many distance queries at the middles
+            /// of what is left, each certifying as far as its spines reach both ways; the rest is checked.
+            unsigned int middleSpines{8};
             /// A shortcut is taken, and a corner cut tried, only if the motion validator's states of its first
             /// probeLevels bisection levels (2^probeLevels - 1 states) are free: a blocked one costs a few state
             /// checks, not the distance queries and checks that make sure of a free one.
@@ -77,6 +80,7 @@ namespace burstar
             std::size_t lazySteps{0};    ///< steps taken on their end and coarse states, checked later if needed
             std::size_t stepsUndone{0};  ///< lazily taken steps of the trees' path found blocked (and cut)
             std::size_t certifiedMotions{0};  ///< motions found free by spines alone, without a motion check
+            std::size_t middleSpines{0};      ///< spines from the middle of what the walks left of a motion
             std::size_t cornersCut{0};
             std::size_t straightShortcuts{0};  ///< shortcuts along spines in one straight line, taken unchecked
             std::size_t shortcutsUndone{0};    ///< shortcuts taken on their coarse states and found blocked
@@ -129,7 +133,7 @@ namespace burstar
         bool stateValid(const double *q);
         bool motionValid(const double *p, const double *q);
         // The motion p -> q certified by spines from both ends (reports given or null: that end is not walked
-        // from), the rest checked.
+        // from), then from the middles of what is left, the rest checked.
         bool segmentFree(const double *p, const ClearanceReport *fromP, bool walkP, const double *q,
                          const ClearanceReport *fromQ, bool walkQ);
         // Whether the motion validator's states of the first `levels` bisection levels of p -> q are valid.
@@ -181,6 +185,7 @@ namespace burstar
         std::vector<double> walkDelta_, walkState_, walkStep_;
         std::vector<double> toMiddle_, toEnd_;
         std::vector<double> probeDelta_, probeState_;
+        std::vector<std::pair<double, double>> pieces_;  ///< segmentFree: what is left of the motion, as fractions
         ClearanceReport walkReport_[2];
         ClearanceReport scratchReport_;
         std::vector<const ClearanceReport *> pathReports_;  ///< per waypoint of the path: its report, if queried
