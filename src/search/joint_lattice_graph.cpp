@@ -1,6 +1,7 @@
 #include "burstar/search/joint_lattice_graph.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -167,17 +168,20 @@ namespace burstar
             out.push_back({nearest, edgeCost(state, nearest)});
     }
 
+    double JointLatticeGraph::squaredTerm(const double *a, const double *b, std::size_t j) const
+    {
+        double d = std::abs(a[j] - b[j]);
+        if (map_.wraps(j) && d > kPi)
+            d = 2.0 * kPi - d;
+        d *= weight_[j];
+        return d * d;
+    }
+
     double JointLatticeGraph::distance(const double *a, const double *b) const
     {
         double sum = 0.0;
         for (std::size_t j = 0; j < lattice_.dimension(); ++j)
-        {
-            double d = std::abs(a[j] - b[j]);
-            if (map_.wraps(j) && d > kPi)
-                d = 2.0 * kPi - d;
-            d *= weight_[j];
-            sum += d * d;
-        }
+            sum += squaredTerm(a, b, j);
         return std::sqrt(sum);
     }
 
@@ -188,13 +192,19 @@ namespace burstar
         return edgeCost(lattice_.values(from, edgeFromValues_.data()), lattice_.values(to, edgeToValues_.data()));
     }
 
-    double JointLatticeGraph::moveCost(const double *q, StateId from, StateId to, const double *end) const
+    double JointLatticeGraph::moveCost(const double *q, StateId from, StateId to, std::size_t joint,
+                                       const double *end) const
     {
         // On the anchored grid `to`'s values are where the move ends, bit for bit: reading them there spares a
         // cache miss on a state seen long ago. The authors' lattice keeps a cell's first values instead.
         if (keepsFirstState())
             return edgeCost(from, to);
-        return edgeCost(q, end);
+        if (options_.edgeCost != EdgeCost::Euclidean)
+            return edgeCost(q, end);
+        // The move changes one joint's value: every other term of distance() is an exact 0, and this is its sum
+        // bit for bit.
+        assert(std::equal(q, q + joint, end) && std::equal(q + joint + 1, q + lattice_.dimension(), end + joint + 1));
+        return std::sqrt(squaredTerm(q, end, joint));
     }
 
     double JointLatticeGraph::edgeCost(const double *a, const double *b) const
@@ -362,7 +372,7 @@ namespace burstar
                 if (goal != kNoState)
                     next = goal;
             }
-            out.push_back({next, moveCost(q, state, next, end)});
+            out.push_back({next, moveCost(q, state, next, move.joint, end)});
         }
         if (!options_.goalConnectionFirst)
             connectToGoals(q, state, out);
@@ -420,7 +430,7 @@ namespace burstar
         {
             const unsigned known = knownPrimitive(from, 2 * move.joint + (move.steps > 0 ? 0 : 1));
             if (known == 1)
-                out.push_back({to, moveCost(q, from, to, end)});
+                out.push_back({to, moveCost(q, from, to, move.joint, end)});
             if (known)
                 return;
         }
@@ -433,10 +443,10 @@ namespace burstar
         if (token == kCheckedEdge)
         {
             if (primitiveValid(q, from, to, move, end))
-                out.push_back({to, moveCost(q, from, to, end)});
+                out.push_back({to, moveCost(q, from, to, move.joint, end)});
             return;
         }
-        out.push_back({to, moveCost(q, from, to, end), token});
+        out.push_back({to, moveCost(q, from, to, move.joint, end), token});
     }
 
     void JointLatticeGraph::connectToGoalsLazily(const double *q, StateId state, std::vector<Successor> &out)

@@ -94,9 +94,11 @@ namespace burstar
 
     private:
         double edgeCost(const double *from, const double *to) const;
-        // edgeCost of a move of successors() from the state whose values are q, which ends at `end`
+        // distance()'s term of joint j.
+        double squaredTerm(const double *a, const double *b, std::size_t j) const;
+        // edgeCost of a move of `joint` by successors() from the state whose values are q, which ends at `end`
         // (JointLattice::target() when it was made).
-        double moveCost(const double *q, StateId from, StateId to, const double *end) const;
+        double moveCost(const double *q, StateId from, StateId to, std::size_t joint, const double *end) const;
         bool motionValid(const double *from, const double *to);
         // The same between two states, their values taken into the edge buffers.
         bool motionValid(StateId from, StateId to);
