@@ -423,6 +423,40 @@ TEST_F(ClearanceTest, PerLinkMinimumEqualsClearance)
     }
 }
 
+TEST_F(ClearanceTest, ReportsWithoutNearestPointsHoldTheSameDistancesAndRadii)
+{
+    // nearestPoints = false skips the points only: what the planners read is the same. (A stopped query's
+    // values depend on where the last one stopped, so only the full profile is compared value for value.)
+    const CheckerSetup setup = makeSetup(loadPanda(), loadMbm("bookshelf_tall_panda"));
+    ClearanceReport full, bare;
+    bare.nearestPoints = false;
+    std::size_t stopped = 0;
+    for (const auto &q : randomStates(*setup.robot, 500, 29))
+    {
+        ASSERT_EQ(setup.checker->computeClearance(q.data(), full), setup.checker->computeClearance(q.data(), bare));
+        ASSERT_EQ(full.clearance, bare.clearance);
+        ASSERT_FALSE(bare.stoppedEarly);
+        ASSERT_EQ(full.linkDistance, bare.linkDistance);
+        ASSERT_EQ(full.jointRadii, bare.jointRadii);
+        ASSERT_EQ(full.linkRadii, bare.linkRadii);
+        ASSERT_EQ(full.selfClearance, bare.selfClearance);
+        ASSERT_EQ(full.linkNearestOnRobot.size(), setup.robot->linkCount());
+        ASSERT_EQ(full.linkNearestOnWorld.size(), setup.robot->linkCount());
+        ASSERT_TRUE(bare.linkNearestOnRobot.empty());
+        ASSERT_TRUE(bare.linkNearestOnWorld.empty());
+
+        const double threshold = 0.05;
+        const bool valid = setup.checker->computeClearance(q.data(), bare, threshold);
+        ASSERT_EQ(valid, setup.checker->computeClearance(q.data(), full, threshold));
+        ASSERT_EQ(bare.stoppedEarly, full.stoppedEarly);
+        ASSERT_EQ(bare.stoppedEarly, full.clearance < threshold);
+        ASSERT_TRUE(bare.linkNearestOnRobot.empty());
+        stopped += bare.stoppedEarly;
+    }
+    EXPECT_GT(stopped, 0u);
+    EXPECT_LT(stopped, 500u);
+}
+
 TEST_F(ClearanceTest, StopBelowStopsExactlyWhenTheClearanceIsBelowTheThreshold)
 {
     const auto panda = loadPanda();

@@ -266,8 +266,8 @@ namespace burstar
         const std::size_t links = robot_->linkCount();
         resizeIfNeeded(report.jointRadii, dof);
         resizeIfNeeded(report.linkDistance, links);
-        resizeIfNeeded(report.linkNearestOnRobot, links);
-        resizeIfNeeded(report.linkNearestOnWorld, links);
+        resizeIfNeeded(report.linkNearestOnRobot, report.nearestPoints ? links : 0);
+        resizeIfNeeded(report.linkNearestOnWorld, report.nearestPoints ? links : 0);
         resizeIfNeeded(report.linkRadii, dof * links);
         const bool checkSelf = options_.checkSelfCollision && world_->selfPairCount() > 0;
         resizeIfNeeded(report.selfClearance, checkSelf ? dof : 0);
@@ -278,8 +278,8 @@ namespace burstar
         CollisionWorld::DistanceQuery query;
         query.stopBelow = stopBelow + margin_;
         query.linkDistance = report.linkDistance.data();
-        query.nearestOnRobot = report.linkNearestOnRobot.data();
-        query.nearestOnWorld = report.linkNearestOnWorld.data();
+        query.nearestOnRobot = report.nearestPoints ? report.linkNearestOnRobot.data() : nullptr;
+        query.nearestOnWorld = report.nearestPoints ? report.linkNearestOnWorld.data() : nullptr;
         const CollisionWorld::DistanceOutcome outcome = world_->worldDistance(scratch, query);
         double distance = outcome.distance;
         // After an early stop the pairs not visited may still touch; validity must not depend on the threshold.

@@ -163,6 +163,7 @@ namespace burstar
         ++distanceQueries_;
         const double stopBelow = options_.criticalDistance + options_.clearanceOffset;
         map_.fromVector(q, scratch_);
+        report_.nearestPoints = false;
         provider_.computeClearance(scratch_, report_, stopBelow);
 
         const bool useBurs = !report_.stoppedEarly && report_.clearance - options_.clearanceOffset >=

@@ -311,6 +311,7 @@ namespace burstar
         const double stopBelow = options_.criticalDistance;
         // Through the state interface, so that a subclass of the provider is asked as it wants to be.
         map_.fromVector(q, a_);
+        out.nearestPoints = false;
         provider_->computeClearance(a_, out, stopBelow);
         return out;
     }

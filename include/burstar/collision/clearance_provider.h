@@ -39,6 +39,10 @@ namespace burstar
         /// not checked; +inf for a joint that moves no checked pair.
         std::vector<double> selfClearance;
 
+        /// Set by the caller before the query: false lets the provider leave linkNearestOnRobot and
+        /// linkNearestOnWorld empty and skip finding them (burstar's planners read distances and radii only).
+        bool nearestPoints{true};
+
         std::size_t linkCount() const { return linkDistance.size(); }
     };
 
