@@ -327,6 +327,11 @@ namespace burstar
         return id;
     }
 
+    inline std::int32_t JointLattice::cellOfWord(std::uint64_t word, std::size_t joint) const
+    {
+        return std::int32_t(std::int64_t(word >> wordShift_[joint] & wordMask_[joint]) + minCell_[joint]);
+    }
+
     inline double JointLattice::valueOfCell(std::size_t joint, std::int32_t cell) const
     {
         const double value = anchor_[joint] + cell * spacing_[joint];
@@ -349,14 +354,10 @@ namespace burstar
         if (targetFrom_ != from)
         {
             values(from, fromValues_.data());
-            if (onGrid_[from])
-                targetFrom_ = from;
+            targetFrom_ = from;
         }
         std::copy(fromValues_.begin(), fromValues_.end(), target_.begin());
-        const std::int32_t cell =
-            packed_ ? std::int32_t(std::int64_t(key.word >> wordShift_[joint] & wordMask_[joint]) + minCell_[joint]) :
-                      scratchCell_[joint];
-        target_[joint] = valueOfCell(joint, cell);
+        target_[joint] = valueOfCell(joint, packed_ ? cellOfWord(key.word, joint) : scratchCell_[joint]);
         bool isNew = false;
         const StateId id = findOrInsert(key, &isNew);
         if (created)
@@ -373,15 +374,7 @@ namespace burstar
     void JointLattice::valuesOfWord(std::uint64_t word, double *out) const
     {
         for (std::size_t j = 0; j < dimension_; ++j)
-            out[j] = valueOfCell(j, std::int32_t(std::int64_t(word >> wordShift_[j] & wordMask_[j]) + minCell_[j]));
-    }
-
-    void JointLattice::valuesOfKey(const Key &key, double *out) const
-    {
-        if (key.cell)
-            valuesOfCell(key.cell, out);
-        else
-            valuesOfWord(key.word, out);
+            out[j] = valueOfCell(j, cellOfWord(word, j));
     }
 
     void JointLattice::prefetchNeighbour(StateId from, std::size_t joint, std::int32_t steps) const

@@ -192,7 +192,8 @@ namespace burstar
         double valueOfCell(std::size_t joint, std::int32_t cell) const;
         void valuesOfCell(const std::int32_t *cell, double *out) const;
         void valuesOfWord(std::uint64_t word, double *out) const;
-        void valuesOfKey(const Key &key, double *out) const;
+        // Packed cells: joint's cell in word.
+        std::int32_t cellOfWord(std::uint64_t word, std::size_t joint) const;
         std::size_t keptIndex(StateId offGrid) const
         {
             if (packed_)
