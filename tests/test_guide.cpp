@@ -311,6 +311,26 @@ TEST_F(GuideTest, EveryCertifiedMotionIsFreeWhenCheckedDensely)
             worldOnly.selfClearance.clear();
             selfLimited += certificate.reach(worldOnly, delta.data()) > wholeT * (1.0 + 1e-9) ? 1 : 0;
         }
+        // States nearer the world than d_crit, where the guide certifies motions but grows no burs.
+        int near = 0, nearLong = 0;
+        for (int attempt = 0; attempt < 200000 && near < 100; ++attempt)
+        {
+            const std::vector<double> q = randomState(map, rng);
+            if (!problem.checker->computeClearance(q.data(), report) || !(report.clearance > 0.0) ||
+                report.clearance >= 0.03)
+                continue;
+            ++near;
+            const std::vector<double> target = randomState(map, rng);
+            std::vector<double> delta(q.size());
+            for (std::size_t j = 0; j < q.size(); ++j)
+                delta[j] = target[j] - q[j];
+            const double t = certificate.reach(report, delta.data());
+            ASSERT_GT(t, 0.0) << "a free state certifies no motion";
+            ASSERT_TRUE(denselyFree(*problem.checker, q, delta, t)) << "near the world, t = " << t;
+            nearLong += t * norm(delta) > 0.01 ? 1 : 0;
+        }
+        EXPECT_EQ(near, 100);
+        EXPECT_GT(nearLong, 10) << "too few certified motions longer than a step near the world";
         // States near self-contact and far from the world, where the self-collision bound decides.
         int nearSelf = 0;
         for (int attempt = 0; attempt < 200000 && nearSelf < 100 && !report.selfClearance.empty(); ++attempt)
@@ -377,7 +397,7 @@ namespace
 
 TEST_F(GuideTest, GuidesOnThePapersArmsAreCollisionFreeAndRepeat)
 {
-    std::size_t lazySteps = 0, middleSpines = 0;
+    std::size_t lazySteps = 0, middleSpines = 0, nearSpines = 0;
     for (int dof : {2, 7})
         for (int scene = 1; scene <= 3; ++scene)
             for (std::uint32_t seed : {1u, 2u})
@@ -393,6 +413,7 @@ TEST_F(GuideTest, GuidesOnThePapersArmsAreCollisionFreeAndRepeat)
                 expectValidGuide(tree, path, problem);
                 lazySteps += tree.statistics().lazySteps;
                 middleSpines += tree.statistics().middleSpines;
+                nearSpines += tree.statistics().nearSpines;
                 burstar::GuideTree again(si, problem.checker->jointMap(), seed, {});
                 EXPECT_EQ(again.solve(problem.start, problem.goal, [] { return false; }), path);
                 EXPECT_EQ(again.statistics().distanceQueries, tree.statistics().distanceQueries);
@@ -416,6 +437,7 @@ TEST_F(GuideTest, GuidesOnThePapersArmsAreCollisionFreeAndRepeat)
             }
     EXPECT_GT(lazySteps, 0u) << "no step was taken lazily: that went untested";
     EXPECT_GT(middleSpines, 0u) << "no motion was certified from its middle: that went untested";
+    EXPECT_GT(nearSpines, 0u) << "no motion was certified from within d_crit of the world: that went untested";
 }
 
 TEST_F(GuideTest, AClearedPlannersGuideIsAFreshPlannersGuide)

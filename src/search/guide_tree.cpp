@@ -18,6 +18,10 @@ namespace burstar
     namespace
     {
         constexpr double kPi = boost::math::constants::pi<double>();
+        // A distance query that certifies a motion runs to the end while the state is free: d_crit bounds where
+        // burs are grown, not where spines certify, and a spine from a clearance below it still saves the checks
+        // of the states it covers.
+        constexpr double kExact = 0.0;
         constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
         constexpr std::size_t kQuery = kNone - 1;  ///< the element standing for the query point in the GNAT
     }  // namespace
@@ -211,17 +215,19 @@ namespace burstar
             if (!front[side])
             {
                 advance(p, walkDelta_.data(), side == 0 ? low : high, walkState_.data());
-                front[side] = &query(walkState_.data(), walkReport_[side]);
+                front[side] = &query(walkState_.data(), walkReport_[side], kExact);
                 // The query tells validity too: a blocked end ends the check at once.
                 if (!(front[side]->clearance > 0.0))
                     return false;
             }
-            if (!bursAt(front[side]))
+            if (!certifies(front[side]))
             {
                 open[side] = false;
                 continue;
             }
             ++spines[side];
+            if (front[side]->clearance <= options_.criticalDistance)
+                ++statistics_.nearSpines;
             const double span = high - low;
             for (std::size_t j = 0; j < n_; ++j)
                 walkStep_[j] = (side == 0 ? span : -span) * walkDelta_[j];
@@ -251,10 +257,10 @@ namespace burstar
                 ++middles;
                 const double m = 0.5 * (a + b);
                 advance(p, walkDelta_.data(), m, walkState_.data());
-                const ClearanceReport &middle = query(walkState_.data(), walkReport_[0]);
+                const ClearanceReport &middle = query(walkState_.data(), walkReport_[0], kExact);
                 if (!(middle.clearance > 0.0))
                     return false;
-                if (bursAt(&middle))
+                if (certifies(&middle))
                 {
                     const double half = 0.5 * (b - a);
                     for (std::size_t j = 0; j < n_; ++j)
@@ -266,6 +272,8 @@ namespace burstar
                     if (std::max(ahead, behind) * half * length >= options_.walkMinimum)
                     {
                         ++statistics_.middleSpines;
+                        if (middle.clearance <= options_.criticalDistance)
+                            ++statistics_.nearSpines;
                         if (behind < 1.0)
                             pieces_.push_back({a, m - behind * half});
                         if (ahead < 1.0)
@@ -304,11 +312,9 @@ namespace burstar
         return true;
     }
 
-    const ClearanceReport &GuideTree::query(const double *q, ClearanceReport &out)
+    const ClearanceReport &GuideTree::query(const double *q, ClearanceReport &out, double stopBelow)
     {
         ++statistics_.distanceQueries;
-        // A node this near the world grows by checked steps: the rest of its report would go unused.
-        const double stopBelow = options_.criticalDistance;
         // Through the state interface, so that a subclass of the provider is asked as it wants to be.
         map_.fromVector(q, a_);
         out.nearestPoints = false;
@@ -325,9 +331,15 @@ namespace burstar
             if (tree.reportsUsed == tree.reports.size())
                 tree.reports.emplace_back();
             tree.reportOf[node] = tree.reportsUsed++;
-            query(tree.node(node), tree.reports[tree.reportOf[node]]);
+            // A node this near the world grows by checked steps: the rest of its report would go unused.
+            query(tree.node(node), tree.reports[tree.reportOf[node]], options_.criticalDistance);
         }
         return &tree.reports[tree.reportOf[node]];
+    }
+
+    bool GuideTree::certifies(const ClearanceReport *r)
+    {
+        return r && !r->stoppedEarly && r->clearance > 0.0;
     }
 
     bool GuideTree::bursAt(const ClearanceReport *r) const
@@ -629,7 +641,7 @@ namespace burstar
             if (!pathReports_[i])
             {
                 queried.emplace_back();
-                pathReports_[i] = &query(path[i].data(), queried.back());
+                pathReports_[i] = &query(path[i].data(), queried.back(), kExact);
             }
             return *pathReports_[i];
         };

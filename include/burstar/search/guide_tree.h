@@ -23,8 +23,9 @@ namespace burstar
     /// (SpineCertificate), so no spine is edge-checked. The other tree connects by spines towards the new node,
     /// one distance query each. Nodes within d_crit of the world, and every node without a provider, grow by
     /// RRT-Connect's steps, checked by the motion validator; with a provider, lazily: taken on their coarse
-    /// states, and checked (certified by spines from both ends as far as they reach, the rest by the motion
-    /// validator) only if still on the path after its shortcuts, which are taken and checked the same way.
+    /// states, and checked (certified by spines from both ends as far as they reach, from any clearance, the rest
+    /// by the motion validator) only if still on the path after its shortcuts, which are taken and checked the
+    /// same way.
     /// Nearest neighbours come from OMPL's GNAT. Every edge of the returned path is thus certified or checked.
     ///
     /// Deterministic for a given seed: every random draw comes from one generator in a fixed order, and the
@@ -81,6 +82,7 @@ namespace burstar
             std::size_t stepsUndone{0};  ///< lazily taken steps of the trees' path found blocked (and cut)
             std::size_t certifiedMotions{0};  ///< motions found free by spines alone, without a motion check
             std::size_t middleSpines{0};      ///< spines from the middle of what the walks left of a motion
+            std::size_t nearSpines{0};  ///< spines certifying a motion from a clearance within d_crit
             std::size_t cornersCut{0};
             std::size_t straightShortcuts{0};  ///< shortcuts along spines in one straight line, taken unchecked
             std::size_t shortcutsUndone{0};    ///< shortcuts taken on their coarse states and found blocked
@@ -140,7 +142,11 @@ namespace burstar
         bool coarselyFree(const double *p, const double *q, unsigned int levels);
         // The report of tree node i, queried on first use; null when burs are off.
         const ClearanceReport *report(Tree &tree, std::size_t node);
-        const ClearanceReport &query(const double *q, ClearanceReport &out);
+        // Stops at a value below stopBelow (the report then certifies nothing).
+        const ClearanceReport &query(const double *q, ClearanceReport &out, double stopBelow);
+        // Whether spines from r certify motions: a free state's full report, whatever its clearance.
+        static bool certifies(const ClearanceReport *r);
+        // Whether burs are grown at r: a full report, farther than d_crit from the world.
         bool bursAt(const ClearanceReport *r) const;
         std::size_t addNode(Tree &tree, const double *q, std::size_t parent, bool certified, bool lazy = false);
         // Takes node root and every node grown from it out of the tree's nearest-neighbour structure.
