@@ -63,6 +63,15 @@ target_link_libraries(burstar
   PUBLIC burstar::ompl fcl Eigen3::Eigen Boost::filesystem Boost::system Threads::Threads
   PRIVATE ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp assimp::assimp Boost::program_options ${CMAKE_DL_LIBS})
 target_compile_options(burstar PRIVATE -Wall -Wextra)
+# A call inside the library goes to the library's own function, directly: not through the PLT, and open to
+# inlining within its file. Without this, every call between the checker's parts (kinematics, sphere placement,
+# the world's pairs) was an indirect jump, and none was inlined. No user replaces burstar's functions by symbol.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-fno-semantic-interposition BURSTAR_HAS_NO_SEMANTIC_INTERPOSITION)
+if(BURSTAR_HAS_NO_SEMANTIC_INTERPOSITION)
+  target_compile_options(burstar PRIVATE -fno-semantic-interposition)
+endif()
+target_link_options(burstar PRIVATE -Wl,-Bsymbolic-functions)
 target_compile_definitions(burstar PRIVATE TIXML_USE_STL)
 
 file(GLOB BURSTAR_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
