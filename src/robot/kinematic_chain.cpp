@@ -39,6 +39,21 @@ namespace burstar
             o[13] = p[1] * t0 + p[5] * t1 + p[9] * t2 + p[13];
             o[14] = p[2] * t0 + p[6] * t1 + p[10] * t2 + p[14];
         }
+
+        // compose with the identity rotation: the parent's rotation, and its translation moved.
+        __attribute__((always_inline)) inline void shift(const Eigen::Isometry3d &parent,
+                                                         const Eigen::Vector3d &translation, Eigen::Isometry3d &out)
+        {
+            const double *p = parent.data();
+            double *o = out.data();
+            for (int column = 0; column < 3; ++column)
+                for (int row = 0; row < 3; ++row)
+                    o[4 * column + row] = p[4 * column + row];
+            const double t0 = translation.x(), t1 = translation.y(), t2 = translation.z();
+            o[12] = p[0] * t0 + p[4] * t1 + p[8] * t2 + p[12];
+            o[13] = p[1] * t0 + p[5] * t1 + p[9] * t2 + p[13];
+            o[14] = p[2] * t0 + p[6] * t1 + p[10] * t2 + p[14];
+        }
     }  // namespace
 
     KinematicChain::KinematicChain(const std::vector<Link> &links, const std::vector<Joint> &joints)
@@ -56,6 +71,7 @@ namespace burstar
             link.joint = links[k].joint;
             link.originRotation = links[k].origin.linear();
             link.originTranslation = links[k].origin.translation();
+            link.originTurns = !(link.originRotation.array() == Eigen::Matrix3d::Identity().array()).all();
             link.motion = Motion::Fixed;
             link.axisSign = 1.0;
             link.axis = Eigen::Vector3d::UnitZ();
@@ -89,9 +105,11 @@ namespace burstar
                 pose.linear() = link.originRotation;
                 pose.translation() = link.originTranslation;
             }
-            else
+            else if (link.originTurns)
                 compose(poses[static_cast<std::size_t>(link.parent)], link.originRotation, link.originTranslation,
                         pose);
+            else
+                shift(poses[static_cast<std::size_t>(link.parent)], link.originTranslation, pose);
             const auto j = static_cast<std::size_t>(link.joint);
             double *m = pose.data();
             switch (link.motion)

@@ -64,7 +64,8 @@ namespace burstar
             std::int32_t parent;
             std::int32_t joint;
             Motion motion;
-            double axisSign;  // RotateZ: +1 or -1
+            bool originTurns;  // the origin's rotation is not the identity (URDF rpy not all zero)
+            double axisSign;   // RotateZ: +1 or -1
             Eigen::Vector3d axis;
             Eigen::Matrix3d originRotation;
             Eigen::Vector3d originTranslation;
