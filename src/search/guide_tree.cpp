@@ -244,17 +244,16 @@ namespace burstar
         }
         // What the walks left, [low, high]: a query at its middle certifies as far as its spines reach either
         // way, and the pieces beyond are left in turn, while a piece is long and its spines are. The walks stop
-        // where an end is near the world; the middle of a long motion seldom is.
+        // where an end is near the world; the middle of a long motion seldom is. No cap on the queries: each one
+        // kept certifies at least walkMinimum, more than the states its cost would check.
         pieces_.assign(1, {low, high});
-        unsigned int middles = 0;
         bool checked = false;
         while (!pieces_.empty())
         {
             const auto [a, b] = pieces_.back();
             pieces_.pop_back();
-            if (middles < options_.middleSpines && (b - a) * length >= 2.0 * options_.walkMinimum)
+            if ((b - a) * length >= 2.0 * options_.walkMinimum)
             {
-                ++middles;
                 const double m = 0.5 * (a + b);
                 advance(p, walkDelta_.data(), m, walkState_.data());
                 const ClearanceReport &middle = query(walkState_.data(), walkReport_[0], kExact);

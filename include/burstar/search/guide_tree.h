@@ -50,12 +50,11 @@ namespace burstar
             bool cutCorners{true};
             bool useBurs{true};  ///< false: the checked RRT-Connect tree even where burs could be grown
             /// Certifying a motion by spines from both ends: at most this many further spines (each a distance
-            /// query) per end, and none once a spine was shorter than walkMinimum (rad).
+            /// query) per end, and none once a spine was shorter than walkMinimum (rad). What the walks leave is
+            /// certified from its middles (a query at the middle of a piece longer than 2 walkMinimum, spines both
+            /// ways, kept if one reaches walkMinimum), and the rest checked.
             unsigned int walkSpines{4};
             double walkMinimum{0.035};
-            /// What the walks from the ends leave of a motion: at most this many distance queries at the middles
-            /// of what is left, each certifying as far as its spines reach both ways; the rest is checked.
-            unsigned int middleSpines{8};
             /// A shortcut is taken, and a corner cut tried, only if the motion validator's states of its first
             /// probeLevels bisection levels (2^probeLevels - 1 states) are free: a blocked one costs a few state
             /// checks, not the distance queries and checks that make sure of a free one.
