@@ -2,6 +2,7 @@
 // displacements and dense re-checks, the bur tree that grows the guide (GuideTree) on the paper's arms, the
 // Panda and a generic provider, and the planners' promise that a found guide is a solution.
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -410,6 +411,18 @@ TEST_F(GuideTest, GuidesOnThePapersArmsAreCollisionFreeAndRepeat)
                 burstar::GuideTree tree(si, problem.checker->jointMap(), seed, {});
                 const auto path = tree.solve(problem.start, problem.goal, [] { return false; });
                 EXPECT_TRUE(tree.statistics().burs);
+                // Burs grow from the clearance where their spines (about clearance / reach) advance more per query
+                // than lazy steps per check: queryCost * lazySpacing motion-validator steps times the reach.
+                burstar::ClearanceReport startReport;
+                ASSERT_TRUE(problem.checker->computeClearance(problem.start.data(), startReport));
+                const double reach = *std::max_element(startReport.jointRadii.begin(), startReport.jointRadii.end());
+                const burstar::GuideTree::Options defaults;
+                const double step = si->getStateValidityCheckingResolution() * si->getMaximumExtent();
+                EXPECT_NEAR(tree.statistics().burClearance,
+                            std::max(defaults.criticalDistance,
+                                     defaults.queryCost * defaults.lazySpacing * step * reach), 1e-12);
+                EXPECT_GT(tree.statistics().burClearance, defaults.criticalDistance)
+                    << "on these arms the rule lies above d_crit: it went untested";
                 expectValidGuide(tree, path, problem);
                 lazySteps += tree.statistics().lazySteps;
                 middleSpines += tree.statistics().middleSpines;
@@ -437,7 +450,7 @@ TEST_F(GuideTest, GuidesOnThePapersArmsAreCollisionFreeAndRepeat)
             }
     EXPECT_GT(lazySteps, 0u) << "no step was taken lazily: that went untested";
     EXPECT_GT(middleSpines, 0u) << "no motion was certified from its middle: that went untested";
-    EXPECT_GT(nearSpines, 0u) << "no motion was certified from within d_crit of the world: that went untested";
+    EXPECT_GT(nearSpines, 0u) << "no motion was certified from where no bur grows: that went untested";
 }
 
 TEST_F(GuideTest, AClearedPlannersGuideIsAFreshPlannersGuide)

@@ -18,9 +18,9 @@ namespace burstar
     namespace
     {
         constexpr double kPi = boost::math::constants::pi<double>();
-        // A distance query that certifies a motion runs to the end while the state is free: d_crit bounds where
-        // burs are grown, not where spines certify, and a spine from a clearance below it still saves the checks
-        // of the states it covers.
+        // A distance query that certifies a motion runs to the end while the state is free: the bur clearance
+        // bounds where burs are grown, not where spines certify, and a spine from a clearance below it still saves
+        // the checks of the states it covers.
         constexpr double kExact = 0.0;
         constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
         constexpr std::size_t kQuery = kNone - 1;  ///< the element standing for the query point in the GNAT
@@ -226,7 +226,7 @@ namespace burstar
                 continue;
             }
             ++spines[side];
-            if (front[side]->clearance <= options_.criticalDistance)
+            if (front[side]->clearance <= burClearance_)
                 ++statistics_.nearSpines;
             const double span = high - low;
             for (std::size_t j = 0; j < n_; ++j)
@@ -271,7 +271,7 @@ namespace burstar
                     if (std::max(ahead, behind) * half * length >= options_.walkMinimum)
                     {
                         ++statistics_.middleSpines;
-                        if (middle.clearance <= options_.criticalDistance)
+                        if (middle.clearance <= burClearance_)
                             ++statistics_.nearSpines;
                         if (behind < 1.0)
                             pieces_.push_back({a, m - behind * half});
@@ -331,7 +331,7 @@ namespace burstar
                 tree.reports.emplace_back();
             tree.reportOf[node] = tree.reportsUsed++;
             // A node this near the world grows by checked steps: the rest of its report would go unused.
-            query(tree.node(node), tree.reports[tree.reportOf[node]], options_.criticalDistance);
+            query(tree.node(node), tree.reports[tree.reportOf[node]], burClearance_);
         }
         return &tree.reports[tree.reportOf[node]];
     }
@@ -341,9 +341,21 @@ namespace burstar
         return r && !r->stoppedEarly && r->clearance > 0.0;
     }
 
+    double GuideTree::burClearanceFor(const ClearanceReport &r) const
+    {
+        // A bur's spine from clearance d is about d / reach long. A lazy step advances lazySpacing motion-validator
+        // steps per state check it pays, and a distance query costs queryCost state checks: from a clearance below
+        // queryCost * lazySpacing * step * reach, a bur buys less progress for its query than lazy steps would.
+        double reach = 0.0;
+        for (const double radius : r.jointRadii)
+            reach = std::max(reach, radius);
+        const double even = options_.queryCost * options_.lazySpacing * minimumStep_ * reach;
+        return std::max(options_.criticalDistance, std::isfinite(even) ? even : 0.0);
+    }
+
     bool GuideTree::bursAt(const ClearanceReport *r) const
     {
-        return r && !r->stoppedEarly && r->clearance > options_.criticalDistance;
+        return r && !r->stoppedEarly && r->clearance > burClearance_;
     }
 
     std::size_t GuideTree::addNode(Tree &tree, const double *q, std::size_t parent, bool certified, bool lazy)
@@ -524,6 +536,14 @@ namespace burstar
         fromGoal->clear();
         addNode(*fromStart, start.data(), kNone, false);
         addNode(*fromGoal, goal.data(), kNone, false);
+        if (certificate_)
+        {
+            // The start's whole report (it is the start tree's first) gives the robot's reach.
+            burClearance_ = -std::numeric_limits<double>::infinity();
+            const ClearanceReport &root = *report(*fromStart, 0);
+            burClearance_ = burClearanceFor(root);
+            statistics_.burClearance = burClearance_;
+        }
 
         std::vector<std::vector<double>> path;
         if (certificate_)

@@ -18,10 +18,11 @@ namespace burstar
 
     /// The planner of the guide path: RRT-Connect's two trees (Kuffner and LaValle), grown with burs where the
     /// space information's validity checker is a ClearanceProvider that gives its JointCoupling (Lacevic's
-    /// RBT-Connect). A node farther than d_crit from the world grows a whole bur from one distance query: spines
+    /// RBT-Connect). A node farther from the world than burs pay (Options::criticalDistance, queryCost) grows a whole
+    /// bur from one distance query: spines
     /// towards the random sample and towards random states around it, each as long as the query certifies
     /// (SpineCertificate), so no spine is edge-checked. The other tree connects by spines towards the new node,
-    /// one distance query each. Nodes within d_crit of the world, and every node without a provider, grow by
+    /// one distance query each. Nodes nearer the world, and every node without a provider, grow by
     /// RRT-Connect's steps, checked by the motion validator; with a provider, lazily: taken on their coarse
     /// states, and checked (certified by spines from both ends as far as they reach, from any clearance, the rest
     /// by the motion validator) only if still on the path after its shortcuts, which are taken and checked the
@@ -35,7 +36,15 @@ namespace burstar
     public:
         struct Options
         {
-            double criticalDistance{0.03};  ///< d_crit [m]: nodes nearer the world grow by checked steps
+            /// d_crit [m]: nodes nearer the world grow by checked steps. Burs grow only where they pay, too: from a
+            /// clearance of at least queryCost * lazySpacing * (one motion-validator step) * (the robot's reach, its
+            /// largest joint radius at the start), where a bur's spines (about clearance / reach rad) advance
+            /// farther per query than lazy steps do for what the query costs.
+            double criticalDistance{0.03};
+            /// What one distance query costs in state checks. burstar's checker measured 1.8 (2-DoF arm), 3.1
+            /// (7-DoF arm) and 4.7 (Panda) times a state check (micro-benchmarks Clearance and StateCheck); the
+            /// low end taken (docs/results.md, "Where burs pay").
+            double queryCost{2.0};
             /// Spines per bur: the one towards the sample and one towards a random state. More explore more per
             /// distance query but grow the trees that every nearest-neighbour query searches; 2 measured fastest
             /// on the paper's scenarios and on MotionBenchMaker's (docs/results.md, "Spines per bur").
@@ -81,7 +90,8 @@ namespace burstar
             std::size_t stepsUndone{0};  ///< lazily taken steps of the trees' path found blocked (and cut)
             std::size_t certifiedMotions{0};  ///< motions found free by spines alone, without a motion check
             std::size_t middleSpines{0};      ///< spines from the middle of what the walks left of a motion
-            std::size_t nearSpines{0};  ///< spines certifying a motion from a clearance within d_crit
+            std::size_t nearSpines{0};  ///< spines certifying a motion from a clearance where no bur grows
+            double burClearance{0.0};   ///< the clearance above which burs grew [m]
             std::size_t cornersCut{0};
             std::size_t straightShortcuts{0};  ///< shortcuts along spines in one straight line, taken unchecked
             std::size_t shortcutsUndone{0};    ///< shortcuts taken on their coarse states and found blocked
@@ -145,8 +155,10 @@ namespace burstar
         const ClearanceReport &query(const double *q, ClearanceReport &out, double stopBelow);
         // Whether spines from r certify motions: a free state's full report, whatever its clearance.
         static bool certifies(const ClearanceReport *r);
-        // Whether burs are grown at r: a full report, farther than d_crit from the world.
+        // Whether burs are grown at r: a full report, farther from the world than burClearance_.
         bool bursAt(const ClearanceReport *r) const;
+        // The clearance from which burs pay, for the robot's reach in the report of the start.
+        double burClearanceFor(const ClearanceReport &root) const;
         std::size_t addNode(Tree &tree, const double *q, std::size_t parent, bool certified, bool lazy = false);
         // Takes node root and every node grown from it out of the tree's nearest-neighbour structure.
         void cutSubtree(Tree &tree, std::size_t root);
@@ -186,6 +198,7 @@ namespace burstar
         ompl::base::State *b_;
         double range_;
         double minimumStep_;
+        double burClearance_{0.0};  ///< burs grow at nodes farther than this from the world (this solve's)
         std::vector<double> sample_, target_, delta_, step_, query_;
         std::vector<double> walkDelta_, walkState_, walkStep_;
         std::vector<double> toMiddle_, toEnd_;
