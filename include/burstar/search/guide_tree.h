@@ -41,9 +41,9 @@ namespace burstar
             /// largest joint radius at the start), where a bur's spines (about clearance / reach rad) advance
             /// farther per query than lazy steps do for what the query costs.
             double criticalDistance{0.03};
-            /// What one distance query costs in state checks. burstar's checker measured 1.8 (2-DoF arm), 3.1
-            /// (7-DoF arm) and 4.7 (Panda) times a state check (micro-benchmarks Clearance and StateCheck); the
-            /// low end taken (docs/results.md, "Where burs pay").
+            /// What one distance query costs in state checks. burstar's checker: 1.7 on the 2-DoF arm (callgrind
+            /// instructions), 3.1 on the 7-DoF arm and 4.7 on the Panda (micro-benchmarks Clearance and
+            /// StateCheck); the low end taken (docs/results.md, "Where burs pay").
             double queryCost{2.0};
             /// Spines per bur: the one towards the sample and one towards a random state. More explore more per
             /// distance query but grow the trees that every nearest-neighbour query searches; 2 measured fastest
