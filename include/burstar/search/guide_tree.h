@@ -18,16 +18,15 @@ namespace burstar
 
     /// The planner of the guide path: RRT-Connect's two trees (Kuffner and LaValle), grown with burs where the
     /// space information's validity checker is a ClearanceProvider that gives its JointCoupling (Lacevic's
-    /// RBT-Connect). A node farther from the world than burs pay (Options::criticalDistance, queryCost) grows a whole
-    /// bur from one distance query: spines
-    /// towards the random sample and towards random states around it, each as long as the query certifies
-    /// (SpineCertificate), so no spine is edge-checked. The other tree connects by spines towards the new node,
-    /// one distance query each. Nodes nearer the world, and every node without a provider, grow by
-    /// RRT-Connect's steps, checked by the motion validator; with a provider, lazily: taken on their coarse
-    /// states, and checked (certified by spines from both ends as far as they reach, from any clearance, the rest
-    /// by the motion validator) only if still on the path after its shortcuts, which are taken and checked the
-    /// same way.
-    /// Nearest neighbours come from OMPL's GNAT. Every edge of the returned path is thus certified or checked.
+    /// RBT-Connect). A node as far from the world as burs pay (Options::criticalDistance, queryCost) grows a
+    /// whole bur from one distance query: spines towards the random sample and towards random states around it,
+    /// each as long as the query certifies (SpineCertificate), so no spine is edge-checked. The other tree
+    /// connects by spines towards the new node, one distance query each. Nodes nearer the world, and every node
+    /// without a provider, grow by RRT-Connect's steps, checked by the motion validator; with a provider, lazily:
+    /// taken on their coarse states, and checked (certified by spines from both ends as far as they reach, from
+    /// any clearance, the rest by the motion validator) only if still on the path after its shortcuts, which are
+    /// taken and checked the same way. Nearest neighbours come from OMPL's GNAT. Every edge of the returned path
+    /// is thus certified or checked.
     ///
     /// Deterministic for a given seed: every random draw comes from one generator in a fixed order, and the
     /// nearest-neighbour answers are exact.
