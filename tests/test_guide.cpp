@@ -41,6 +41,17 @@ namespace
         return q;
     }
 
+    // From q to a random state of the joint limits.
+    std::vector<double> towardsRandomState(const burstar::JointVectorMap &map, std::mt19937 &rng,
+                                           const std::vector<double> &q)
+    {
+        const std::vector<double> target = randomState(map, rng);
+        std::vector<double> delta(q.size());
+        for (std::size_t j = 0; j < q.size(); ++j)
+            delta[j] = target[j] - q[j];
+        return delta;
+    }
+
     double norm(const std::vector<double> &v)
     {
         double s = 0.0;
@@ -291,10 +302,7 @@ TEST_F(GuideTest, EveryCertifiedMotionIsFreeWhenCheckedDensely)
             if (!problem.checker->computeClearance(q.data(), report) || report.clearance < 0.03)
                 continue;
             ++motion;
-            const std::vector<double> target = randomState(map, rng);
-            std::vector<double> delta(q.size());
-            for (std::size_t j = 0; j < q.size(); ++j)
-                delta[j] = target[j] - q[j];
+            const std::vector<double> delta = towardsRandomState(map, rng, q);
             const double t = certificate.reach(report, delta.data());
             ASSERT_GT(t, 0.0);
             ASSERT_TRUE(denselyFree(*problem.checker, q, delta, t)) << "motion " << motion << " to t = " << t;
@@ -321,10 +329,7 @@ TEST_F(GuideTest, EveryCertifiedMotionIsFreeWhenCheckedDensely)
                 report.clearance >= 0.03)
                 continue;
             ++near;
-            const std::vector<double> target = randomState(map, rng);
-            std::vector<double> delta(q.size());
-            for (std::size_t j = 0; j < q.size(); ++j)
-                delta[j] = target[j] - q[j];
+            const std::vector<double> delta = towardsRandomState(map, rng, q);
             const double t = certificate.reach(report, delta.data());
             ASSERT_GT(t, 0.0) << "a free state certifies no motion";
             ASSERT_TRUE(denselyFree(*problem.checker, q, delta, t)) << "near the world, t = " << t;
@@ -343,10 +348,7 @@ TEST_F(GuideTest, EveryCertifiedMotionIsFreeWhenCheckedDensely)
             if (!(self < 0.02 && report.clearance > 0.1))
                 continue;
             ++nearSelf;
-            const std::vector<double> target = randomState(map, rng);
-            std::vector<double> delta(q.size());
-            for (std::size_t j = 0; j < q.size(); ++j)
-                delta[j] = target[j] - q[j];
+            const std::vector<double> delta = towardsRandomState(map, rng, q);
             const double t = certificate.reach(report, delta.data());
             ASSERT_TRUE(denselyFree(*problem.checker, q, delta, t)) << "near self-contact, t = " << t;
         }
