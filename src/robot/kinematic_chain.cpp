@@ -18,9 +18,10 @@ namespace burstar
             return std::memcmp(&a, &b, sizeof(double)) == 0;
         }
 
-        // out = parent * (rotation, translation), on the 3x4 part only (the last row stays 0 0 0 1). Inlined into
-        // the loop of placeFrom, which runs once per link and query.
-        __attribute__((always_inline)) inline void compose(const Eigen::Isometry3d &parent,
+        // out = parent * (rotation, translation), on the 3x4 part only (the last row stays 0 0 0 1); without turns
+        // the rotation is the identity and the parent's is copied. Inlined into the loop of placeFrom, which runs
+        // once per link and query.
+        __attribute__((always_inline)) inline void compose(const Eigen::Isometry3d &parent, bool turns,
                                                            const Eigen::Matrix3d &rotation,
                                                            const Eigen::Vector3d &translation, Eigen::Isometry3d &out)
         {
@@ -29,26 +30,17 @@ namespace burstar
             double *o = out.data();
             for (int column = 0; column < 3; ++column)
             {
+                if (!turns)
+                {
+                    for (int row = 0; row < 3; ++row)
+                        o[4 * column + row] = p[4 * column + row];
+                    continue;
+                }
                 const double r0 = r[3 * column], r1 = r[3 * column + 1], r2 = r[3 * column + 2];
                 o[4 * column] = p[0] * r0 + p[4] * r1 + p[8] * r2;
                 o[4 * column + 1] = p[1] * r0 + p[5] * r1 + p[9] * r2;
                 o[4 * column + 2] = p[2] * r0 + p[6] * r1 + p[10] * r2;
             }
-            const double t0 = translation.x(), t1 = translation.y(), t2 = translation.z();
-            o[12] = p[0] * t0 + p[4] * t1 + p[8] * t2 + p[12];
-            o[13] = p[1] * t0 + p[5] * t1 + p[9] * t2 + p[13];
-            o[14] = p[2] * t0 + p[6] * t1 + p[10] * t2 + p[14];
-        }
-
-        // compose with the identity rotation: the parent's rotation, and its translation moved.
-        __attribute__((always_inline)) inline void shift(const Eigen::Isometry3d &parent,
-                                                         const Eigen::Vector3d &translation, Eigen::Isometry3d &out)
-        {
-            const double *p = parent.data();
-            double *o = out.data();
-            for (int column = 0; column < 3; ++column)
-                for (int row = 0; row < 3; ++row)
-                    o[4 * column + row] = p[4 * column + row];
             const double t0 = translation.x(), t1 = translation.y(), t2 = translation.z();
             o[12] = p[0] * t0 + p[4] * t1 + p[8] * t2 + p[12];
             o[13] = p[1] * t0 + p[5] * t1 + p[9] * t2 + p[13];
@@ -105,11 +97,9 @@ namespace burstar
                 pose.linear() = link.originRotation;
                 pose.translation() = link.originTranslation;
             }
-            else if (link.originTurns)
-                compose(poses[static_cast<std::size_t>(link.parent)], link.originRotation, link.originTranslation,
-                        pose);
             else
-                shift(poses[static_cast<std::size_t>(link.parent)], link.originTranslation, pose);
+                compose(poses[static_cast<std::size_t>(link.parent)], link.originTurns, link.originRotation,
+                        link.originTranslation, pose);
             const auto j = static_cast<std::size_t>(link.joint);
             double *m = pose.data();
             switch (link.motion)

@@ -355,7 +355,7 @@ namespace burstar
 
     bool GuideTree::bursAt(const ClearanceReport *r) const
     {
-        return r && !r->stoppedEarly && r->clearance > burClearance_;
+        return certifies(r) && r->clearance > burClearance_;
     }
 
     std::size_t GuideTree::addNode(Tree &tree, const double *q, std::size_t parent, bool certified, bool lazy)
